@@ -1,0 +1,13 @@
+# Debian bookworm packages only (see docs/building.md). Nothing is downloaded.
+find_package(Threads REQUIRED)          # must precede glslang (its config needs Threads::Threads)
+find_package(Vulkan REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+if(PENUMBRA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()

@@ -1,0 +1,3 @@
+set(PENUMBRA_ENGINE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/app/CommandLine.cpp
+)

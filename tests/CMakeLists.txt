@@ -1,0 +1,49 @@
+# SPDX-License-Identifier: MIT
+include(GoogleTest)
+set(PENUMBRA_TEST_ENV
+  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "LP_NUM_THREADS=2"
+  "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime"
+  "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache"
+  "PENUMBRA_TEST_OUT=${CMAKE_BINARY_DIR}/test-out"
+  "PENUMBRA_GOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  "PENUMBRA_BIN=$<TARGET_FILE:penumbra>")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime ${CMAKE_BINARY_DIR}/test-out)
+
+# penumbra_add_test(NAME <name> SOURCES <files...> LIBS <libs...> [TIMEOUT s])
+function(penumbra_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_include_directories(${T_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main penumbra_warnings)
+  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${PENUMBRA_TEST_ENV}")
+endfunction()
+
+add_library(penumbra_test_support STATIC
+  support/ImageCompare.cpp
+  support/CpuShading.cpp
+)
+target_include_directories(penumbra_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(penumbra_test_support PUBLIC penumbra_core PRIVATE penumbra_warnings)
+
+penumbra_add_test(NAME penumbra_core_tests LIBS penumbra_core penumbra_test_support SOURCES
+  core/HandlePoolTests.cpp
+  core/ParameterRegistryTests.cpp
+  core/ImageTests.cpp
+  hierarchy/ComponentPoolTests.cpp
+  hierarchy/HierarchyContextTests.cpp
+  hierarchy/PrimitivesTests.cpp
+  support/ImageCompareTests.cpp
+  support/CpuShadingTests.cpp
+)
+
+penumbra_add_test(NAME penumbra_app_tests LIBS penumbra_engine SOURCES
+  app/CommandLineTests.cpp
+)
+
+include(${CMAKE_CURRENT_LIST_DIR}/GpuTests.cmake)
