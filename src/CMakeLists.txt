@@ -14,7 +14,7 @@ target_link_libraries(penumbra_core PUBLIC glm::glm PRIVATE PkgConfig::STB penum
 
 include(${CMAKE_CURRENT_LIST_DIR}/EngineSources.cmake)
 add_library(penumbra_engine STATIC ${PENUMBRA_ENGINE_SOURCES})
-target_include_directories(penumbra_engine PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(penumbra_engine PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders/include)
 target_compile_definitions(penumbra_engine PUBLIC
   PENUMBRA_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
   PENUMBRA_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

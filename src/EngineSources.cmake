@@ -1,3 +1,32 @@
 set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/CommandLine.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/window/Window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/RenderContext.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/FrameResources.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/PipelineCache.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/ResourceManager.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/ShadowPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/ScenePass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/ImGuiOverlay.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderCompiler.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderLibrary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/VkCheck.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/VulkanDevice.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/MemoryAllocator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/GpuResources.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Swapchain.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/FrameLoop.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Pipelines.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/RenderPasses.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Readback.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Surface.cpp
+)
+list(APPEND PENUMBRA_ENGINE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/app/App.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/CameraController.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/DemoScenes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorUi.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/SceneExtraction.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/SettingsBinding.cpp
 )

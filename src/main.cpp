@@ -1,1 +1,34 @@
-int main() { return 0; }
+// SPDX-License-Identifier: MIT
+#include "app/App.h"
+#include "app/DemoScenes.h"
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    using namespace penumbra;
+    auto options = parseCommandLine(argc, argv);
+    if (!options) {
+        std::fprintf(stderr, "penumbra: %s\n", options.error().message.c_str());
+        return kExitUsage;
+    }
+    if (options->help) {
+        std::printf("%s", commandLineUsage().c_str());
+        return kExitSuccess;
+    }
+    if (options->listScenes) {
+        for (const auto& s : demoScenes()) std::printf("%-10s %s\n", s.name, s.description);
+        return kExitSuccess;
+    }
+    if (options->listDevices) {
+        Log log;
+        auto devices = RenderContext::listDevices(log);
+        if (!devices) {
+            std::fprintf(stderr, "penumbra: %s\n", devices.error().message.c_str());
+            return kExitFailure;
+        }
+        for (const auto& d : *devices) std::printf("%s\n", d.c_str());
+        return kExitSuccess;
+    }
+    App app(std::move(*options));
+    return app.run();
+}

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "penumbra/core/Image.h"
+#include "penumbra/core/Log.h"
+#include "penumbra/core/MeshData.h"
+#include "penumbra/core/Result.h"
+#include "penumbra/render/Material.h"
+#include "penumbra/render/RenderSettings.h"
+#include "penumbra/render/SceneView.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+class Window;
+class VulkanDevice;
+class MemoryAllocator;
+class GpuResources;
+class Swapchain;
+class FrameLoop;
+class ShaderLibrary;
+class PipelineCache;
+class ResourceManager;
+class FrameResources;
+class ShadowPass;
+class ScenePass;
+class PostPass;
+class ImGuiOverlay;
+
+struct RenderConfig {
+    Window* window = nullptr; // null: headless
+    uint32_t width = 1280;    // headless target size
+    uint32_t height = 720;
+    bool validation = false;
+    std::string deviceSubstring;
+    bool ui = false; // create the ImGui overlay (the caller owns the ImGui context)
+    bool vsync = true;
+    std::string shaderCacheDir; // empty: defaultShaderCacheDir()
+};
+
+enum class PassId : uint32_t { Shadow = 0, Scene, Post, Overlay, Count };
+const char* passName(PassId pass);
+
+struct RenderStats {
+    std::array<double, static_cast<size_t>(PassId::Count)> gpuMs{}; // negative: pass did not run
+    double gpuTotalMs = 0.0;
+    uint64_t frames = 0;
+    uint64_t deviceMemoryReserved = 0; // bytes in device-memory blocks
+    uint64_t deviceMemoryUsed = 0;
+    uint64_t drawCalls = 0;
+    uint64_t shaderCacheHits = 0;
+    uint64_t shaderCompiles = 0;
+};
+
+// What renderFrame() should copy back to the CPU (slow: it waits for the frame to finish).
+struct CaptureRequest {
+    bool display = false; // the tone-mapped image as shown, sRGB
+    bool hdr = false;     // the linear HDR scene target
+    bool includeUi = false;
+};
+
+// All Vulkan lives behind this class: device, frames in flight, resources and the fixed pass
+// sequence shadow -> scene (+ sky) -> post -> ImGui overlay. Windowed and headless run the same
+// passes. Not copyable; one per device; main thread only.
+class RenderContext {
+public:
+    static Result<std::unique_ptr<RenderContext>> create(const RenderConfig& config, Log& log);
+    static Result<std::vector<std::string>> listDevices(Log& log);
+    ~RenderContext();
+    RenderContext(const RenderContext&) = delete;
+    RenderContext& operator=(const RenderContext&) = delete;
+
+    // Resources: safe to create and destroy at any point; destruction is deferred until the GPU
+    // has finished with the object, while the handle dies at once.
+    Result<MeshHandle> createMesh(const MeshData& mesh, const std::string& name);
+    void destroy(MeshHandle mesh);
+    bool meshBounds(MeshHandle mesh, glm::vec3& outMin, glm::vec3& outMax) const;
+    Result<TextureHandle> createTexture(const Image8& image, bool srgb, const std::string& name);
+    Result<TextureHandle> loadTexture(const std::string& path, bool srgb);
+    void destroy(TextureHandle texture);
+    Result<MaterialHandle> createMaterial(const MaterialDesc& desc);
+    void destroy(MaterialHandle material);
+    size_t liveResourceCount() const;
+
+    // Records and submits one frame. Returns false when nothing could be drawn (minimised window).
+    bool renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture = {});
+    const Image8& capturedDisplay() const { return mCapturedDisplay; }
+    const ImageF& capturedHdr() const { return mCapturedHdr; }
+
+    // Recompiles edited shaders and rebuilds the pipelines that use them.
+    void reloadChangedShaders();
+    // Headless only: new offscreen target size.
+    void resizeHeadless(uint32_t width, uint32_t height);
+    // Windowed: the framebuffer size changed.
+    void notifyWindowResized();
+    void waitIdle();
+
+    RenderStats stats() const;
+    uint64_t validationMessageCount() const;
+    std::string deviceName() const;
+    uint32_t targetWidth() const;
+    uint32_t targetHeight() const;
+
+private:
+    RenderContext(const RenderConfig& config, Log& log);
+    Status init();
+    void captureImages(const CaptureRequest& capture);
+
+    RenderConfig mConfig;
+    Log& mLog;
+    std::unique_ptr<VulkanDevice> mDevice;
+    std::unique_ptr<MemoryAllocator> mAllocator;
+    std::unique_ptr<GpuResources> mResources;
+    std::unique_ptr<Swapchain> mSwapchain;
+    std::unique_ptr<FrameLoop> mFrames;
+    std::unique_ptr<ShaderLibrary> mShaders;
+    std::unique_ptr<PipelineCache> mPipelines;
+    std::unique_ptr<ResourceManager> mManager;
+    std::unique_ptr<FrameResources> mFrameResources;
+    std::unique_ptr<ShadowPass> mShadowPass;
+    std::unique_ptr<ScenePass> mScenePass;
+    std::unique_ptr<PostPass> mPostPass;
+    std::unique_ptr<ImGuiOverlay> mOverlay;
+    Image8 mCapturedDisplay;
+    ImageF mCapturedHdr;
+    uint64_t mFramesRendered = 0;
+    uint64_t mDrawCalls = 0;
+};
+
+} // namespace penumbra

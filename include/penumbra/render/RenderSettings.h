@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <glm/glm.hpp>
+
+#include <cmath>
+
+namespace penumbra {
+
+enum class ToneMapper : int { Aces = 0, Reinhard = 1, None = 2 };
+enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace };
+
+struct SunSettings {
+    float azimuthDeg = 120.0f;  // 0 = toward +Z, 90 = toward +X
+    float elevationDeg = 40.0f; // above the horizon; negative = below
+    glm::vec3 color{1.0f, 0.95f, 0.88f};
+    float intensity = 1.6f;
+    glm::vec3 ambientColor{0.55f, 0.65f, 0.85f};
+    float ambientIntensity = 0.3f;
+};
+
+struct ShadowSettings {
+    bool enabled = true;
+    // 2048 texels over the default scene's ~30-unit bounds is ~1.5 cm a texel: crisp contact
+    // shadows at 16 MiB of D32; larger buys nothing visible there.
+    int resolution = 2048;
+    int pcfRadius = 1;           // 0 = hard, 1 = 3x3, 2 = 5x5, 3 = 7x7
+    // Biases are in shadow-map texels (one texel's world footprint), so they mean the same at
+    // every resolution and scene size.
+    float constantBias = 1.0f;   // depth offset of the receiver
+    float slopeBias = 1.5f;      // extra depth offset times tan(angle between normal and sun)
+    float normalOffset = 0.75f;  // receiver moved along its normal before the lookup
+};
+
+struct PostSettings {
+    float exposureEv = 0.0f;
+    int toneMapper = static_cast<int>(ToneMapper::Aces);
+    float whitePoint = 4.0f; // extended Reinhard
+    bool nanView = false;
+};
+
+struct SkySettings {
+    bool enabled = true;
+    float sunDiscDegrees = 0.8f; // angular radius of the disc (the real sun is 0.27)
+    float sunDiscScale = 20.0f;  // disc radiance relative to the sun's colour * intensity
+    float glowStrength = 2.0f;
+    float glowExponent = 24.0f;
+};
+
+// Every value the editor and `--set` can change. Plain data; the ParameterRegistry binds keys to it.
+struct RenderSettings {
+    SunSettings sun;
+    ShadowSettings shadow;
+    PostSettings post;
+    SkySettings sky;
+    int debugView = static_cast<int>(DebugView::None);
+    bool vsync = true;
+};
+
+// Unit vector pointing toward the sun.
+inline glm::vec3 sunDirection(const SunSettings& s) {
+    const float az = glm::radians(s.azimuthDeg), el = glm::radians(s.elevationDeg);
+    return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+}
+
+} // namespace penumbra

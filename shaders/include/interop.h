@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// Uniform and push-constant layouts shared by C++ and GLSL (std140 / push-constant std430).
+// Only vec4/mat4/ivec4 members, so both sides agree without padding rules.
+#ifndef PENUMBRA_INTEROP_H
+#define PENUMBRA_INTEROP_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+namespace penumbra::gpu {
+using vec4 = glm::vec4;
+using ivec4 = glm::ivec4;
+using mat4 = glm::mat4;
+#endif
+
+// Debug views (FrameUniforms.debug.x).
+#define PENUMBRA_DEBUG_NONE 0
+#define PENUMBRA_DEBUG_NORMALS 1
+#define PENUMBRA_DEBUG_ALBEDO 2
+#define PENUMBRA_DEBUG_DEPTH 3
+#define PENUMBRA_DEBUG_SHADOW_FACTOR 4
+#define PENUMBRA_DEBUG_LIGHT_SPACE 5
+
+// Tone mappers (PostPush.params.y).
+#define PENUMBRA_TONEMAP_ACES 0
+#define PENUMBRA_TONEMAP_REINHARD 1
+#define PENUMBRA_TONEMAP_NONE 2
+
+struct FrameUniforms {
+    mat4 view;
+    mat4 proj;
+    mat4 viewProj;
+    mat4 invViewProj;
+    mat4 lightViewProj;
+    vec4 cameraPosition;  // xyz world position, w = time in seconds
+    vec4 sunDirection;    // xyz unit vector toward the sun, w = sun intensity
+    vec4 sunColor;        // rgb linear colour, w unused
+    vec4 ambientColor;    // rgb ambient radiance (already scaled by its intensity), w unused
+    vec4 shadowParams;    // x = enabled, y = PCF radius in texels (0 = hard), z = 1/resolution, w = normal offset (world)
+    vec4 shadowBias;      // x = constant bias, y = slope-scaled bias (both light-space depth), z = max slope factor
+    vec4 skyParams;       // x = cos(sun disc angular radius), y = disc radiance scale, z = glow strength, w = glow exponent
+    vec4 skyHorizon;      // rgb horizon colour scale, w unused
+    ivec4 debug;          // x = debug view
+};
+
+struct DrawPush {
+    mat4 model;
+    vec4 baseColor;       // rgb albedo (linear), a = opacity
+    vec4 material;        // x = specular strength, y = shininess, z = 1 if the albedo texture is used, w = emissive scale
+};
+
+struct PostPush {
+    vec4 params;          // x = exposure multiplier (2^EV), y = tone mapper, z = Reinhard white point, w = debug NaN view
+};
+
+#ifdef __cplusplus
+} // namespace penumbra::gpu
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 5 * 64 + 8 * 16 + 16);
+static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
+static_assert(sizeof(penumbra::gpu::PostPush) == 16);
+#endif
+
+#endif

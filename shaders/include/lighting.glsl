@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+#ifndef PENUMBRA_LIGHTING_GLSL
+#define PENUMBRA_LIGHTING_GLSL
+
+// Fraction of the sun reaching a surface point: 1 lit, 0 shadowed. Percentage-closer filtering
+// over a (2r+1)^2 texel footprint with hardware depth comparison.
+// The receiver is biased here rather than with rasterizer depth bias, whose slope term differs
+// between drivers (lavapipe's is orders of magnitude larger): constant + slope-scaled by
+// tan(angle to the sun), both in units of one texel's depth footprint.
+float shadowFactor(vec3 worldPos, vec3 n) {
+    if (frame.shadowParams.x < 0.5) return 1.0;
+    float ndl = clamp(dot(n, frame.sunDirection.xyz), 0.02, 1.0);
+    float tanTheta = min(sqrt(1.0 - ndl * ndl) / ndl, frame.shadowBias.z);
+    float bias = frame.shadowBias.x + frame.shadowBias.y * tanTheta;
+    vec3 offsetPos = worldPos + n * frame.shadowParams.w;
+    vec4 ls = frame.lightViewProj * vec4(offsetPos, 1.0);
+    vec3 p = ls.xyz / ls.w;
+    p.z -= bias;
+    vec2 uv = p.xy * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
+    int r = int(frame.shadowParams.y);
+    float texel = frame.shadowParams.z;
+    float sum = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x) sum += texture(shadowMap, vec3(uv + vec2(x, y) * texel, p.z));
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+// Blinn-Phong: ambient + shadowed sun (diffuse + specular). l points toward the sun, v toward
+// the viewer; all vectors unit length.
+vec3 blinnPhong(vec3 n, vec3 l, vec3 v, vec3 albedo, float specularStrength, float shininess, float shadow) {
+    vec3 h = normalize(l + v);
+    float ndl = max(dot(n, l), 0.0);
+    float spec = ndl > 0.0 ? specularStrength * pow(max(dot(n, h), 0.0), shininess) : 0.0;
+    vec3 sun = frame.sunColor.rgb * frame.sunDirection.w;
+    return frame.ambientColor.rgb * albedo + shadow * sun * (albedo * ndl + spec);
+}
+#endif

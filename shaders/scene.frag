@@ -1,0 +1,34 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+#include "lighting.glsl"
+
+layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
+layout(push_constant) uniform Push { DrawPush draw; };
+
+layout(location = 0) in vec3 inWorldPos;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    vec3 albedo = draw.baseColor.rgb;
+    if (draw.material.z > 0.5) albedo *= texture(albedoTexture, inUv).rgb;
+    vec3 n = normalize(inNormal);
+    if (!gl_FrontFacing) n = -n;
+    float shadow = shadowFactor(inWorldPos, n);
+    vec3 color = blinnPhong(n, frame.sunDirection.xyz, normalize(frame.cameraPosition.xyz - inWorldPos), albedo,
+                            draw.material.x, draw.material.y, shadow);
+    color += albedo * draw.material.w;
+
+    int view = frame.debug.x;
+    if (view == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
+    else if (view == PENUMBRA_DEBUG_ALBEDO) color = albedo;
+    else if (view == PENUMBRA_DEBUG_DEPTH) color = vec3(pow(gl_FragCoord.z, 64.0));
+    else if (view == PENUMBRA_DEBUG_SHADOW_FACTOR) color = vec3(shadow);
+    else if (view == PENUMBRA_DEBUG_LIGHT_SPACE) {
+        vec4 ls = frame.lightViewProj * vec4(inWorldPos, 1.0);
+        color = vec3(ls.xy * 0.5 + 0.5, ls.z);
+    }
+    outColor = vec4(color, 1.0);
+}

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: MIT
+#include "app/App.h"
+
+#include "app/SceneExtraction.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace penumbra {
+namespace {
+
+constexpr double kFixedDt = 1.0 / 60.0;
+constexpr uint32_t kDefaultHeadlessFrames = 30;
+
+double nowSeconds() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return -1.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace
+
+App::App(CommandLineOptions options) : mOptions(std::move(options)) { mStartSeconds = nowSeconds(); }
+
+App::~App() {
+    if (mRender) {
+        mRender->waitIdle();
+        releaseScene(mLoaded, mScene, *mRender);
+    }
+}
+
+double App::simulationTime(uint64_t frameIndex) const {
+    if (mOptions.time) return *mOptions.time + double(frameIndex) * kFixedDt;
+    return nowSeconds() - mStartSeconds;
+}
+
+int App::init() {
+    bindSettings(mRegistry, mSettings, mCameraSettings);
+    for (const auto& [key, value] : mOptions.sets) {
+        if (Status s = mRegistry.set(key, value); !s) {
+            std::fprintf(stderr, "penumbra: --set %s=%s: %s\n", key.c_str(), value.c_str(), s.error().message.c_str());
+            return kExitUsage;
+        }
+    }
+    mHeadless = mOptions.headless || !Window::displayAvailable();
+    if (!mHeadless) {
+        auto window = Window::create({.title = "Penumbra", .width = mOptions.width, .height = mOptions.height}, mLog);
+        if (window) {
+            mWindow = std::move(*window);
+        } else {
+            mLog.warn("window", window.error().message + "; rendering headless instead");
+            mHeadless = true;
+        }
+    }
+    const bool ui = !mHeadless || mOptions.ui;
+    if (ui) mEditor = std::make_unique<EditorUi>(mLog, mRegistry, mWindow.get());
+
+    RenderConfig config{.window = mWindow.get(),
+                        .width = mOptions.width,
+                        .height = mOptions.height,
+                        .validation = mOptions.validation,
+                        .deviceSubstring = mOptions.device,
+                        .ui = ui,
+                        .vsync = mSettings.vsync};
+    auto render = RenderContext::create(config, mLog);
+    if (!render) {
+        std::fprintf(stderr, "penumbra: %s\n", render.error().message.c_str());
+        return render.error().message.rfind("--", 0) == 0 ? kExitUsage : kExitFailure;
+    }
+    mRender = std::move(*render);
+    if (!switchScene(mOptions.scene)) return kExitUsage;
+    return kExitSuccess;
+}
+
+bool App::switchScene(const std::string& name) {
+    auto loaded = buildDemoScene(name, mScene, *mRender);
+    if (!loaded) {
+        std::fprintf(stderr, "penumbra: %s\n", loaded.error().message.c_str());
+        mLog.error("scene", loaded.error().message);
+        return false;
+    }
+    mRender->waitIdle();
+    releaseScene(mLoaded, mScene, *mRender);
+    mLoaded = std::move(*loaded);
+    mCamera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
+    mLog.info("scene", "loaded scene '" + name + "'");
+    return true;
+}
+
+bool App::frame(uint64_t index, bool last) {
+    const double wallNow = nowSeconds();
+    const double realDt = mLastFrameSeconds > 0 ? wallNow - mLastFrameSeconds : kFixedDt;
+    mLastFrameSeconds = wallNow;
+    const double dt = mOptions.time ? kFixedDt : realDt;
+    const double t = simulationTime(index);
+
+    if (mWindow) {
+        mWindow->pollEvents();
+        if (mWindow->minimized()) {
+            mWindow->waitEvents();
+            return false;
+        }
+        if (mWindow->consumeResized()) mRender->notifyWindowResized();
+        if (mWindow->keyPressed(Key::F1) && mEditor) mEditor->toggle();
+        if (mWindow->keyPressed(Key::Escape)) mWindow->requestClose();
+        if (index % 30 == 0) mRender->reloadChangedShaders();
+    }
+
+    aimSun(mScene, mLoaded.sun, sunDirection(mSettings.sun), mSettings.sun.color, mSettings.sun.intensity);
+    mCamera.update(mWindow.get(), dt, CameraController::Mode(mCameraSettings.mode), mCameraSettings.moveSpeed);
+    if (Transform* ct = mScene.get<Transform>(mLoaded.camera)) mCamera.apply(*ct);
+    if (Camera* cam = mScene.get<Camera>(mLoaded.camera)) cam->verticalFovRad = glm::radians(mCameraSettings.verticalFovDeg);
+    mScene.updateTransforms(t, dt);
+
+    const float aspect = float(mRender->targetWidth()) / float(std::max(1u, mRender->targetHeight()));
+    SceneView view = extractSceneView(mScene, mLoaded.camera, aspect, *mRender, t);
+
+    const RenderStats before = mRender->stats();
+    if (mEditor) {
+        UiFrameInput in{.stats = &before,
+                        .cpuMs = mCpuMs.empty() ? 0.0 : mCpuMs.back(),
+                        .fps = realDt > 0 ? 1.0 / realDt : 0.0,
+                        .deviceName = mRender->deviceName(),
+                        .currentScene = mLoaded.name};
+        for (const auto& s : demoScenes()) in.scenes.emplace_back(s.name);
+        mEditor->build(float(dt), mRender->targetWidth(), mRender->targetHeight(), in, mScene);
+    }
+    const bool capture = last && !mOptions.screenshot.empty();
+    const double cpuStart = nowSeconds();
+    const bool drawn = mRender->renderFrame(view, mSettings, {.display = capture, .includeUi = mOptions.ui});
+    mCpuMs.push_back((nowSeconds() - cpuStart) * 1000.0);
+    if (drawn) mGpuMs.push_back(mRender->stats().gpuMs);
+    if (mFirstFrameSeconds < 0) mFirstFrameSeconds = nowSeconds() - mStartSeconds;
+
+    if (mEditor) {
+        const std::string request = mEditor->takeSceneRequest();
+        if (!request.empty() && request != mLoaded.name) switchScene(request);
+    }
+    if (capture) {
+        if (Status s = writePng(mOptions.screenshot, mRender->capturedDisplay()); !s) {
+            std::fprintf(stderr, "penumbra: --screenshot: %s\n", s.error().message.c_str());
+            return false;
+        }
+        mLog.info("app", "wrote " + mOptions.screenshot);
+    }
+    return drawn;
+}
+
+void App::reportTimings() const {
+    // Frame 0 pays for pipeline creation and the first upload; the figures skip it.
+    const size_t skip = mCpuMs.size() > 2 ? 1 : 0;
+    std::printf("penumbra: %zu frames on %s at %ux%u, first frame %.0f ms after start\n", mCpuMs.size(),
+                mRender->deviceName().c_str(), mRender->targetWidth(), mRender->targetHeight(),
+                mFirstFrameSeconds * 1000.0);
+    std::printf("  cpu frame (record+submit+wait) median %.2f ms\n",
+                median(std::vector<double>(mCpuMs.begin() + long(skip), mCpuMs.end())));
+    for (size_t p = 0; p < size_t(PassId::Count); ++p) {
+        std::vector<double> v;
+        for (size_t i = skip; i < mGpuMs.size(); ++i)
+            if (mGpuMs[i][p] >= 0) v.push_back(mGpuMs[i][p]);
+        if (v.empty()) std::printf("  gpu %-8s skipped\n", passName(PassId(p)));
+        else std::printf("  gpu %-8s median %.3f ms\n", passName(PassId(p)), median(v));
+    }
+    const RenderStats s = mRender->stats();
+    std::printf("  device memory %.1f MiB used, %.1f MiB reserved; shaders: %llu from cache, %llu compiled\n",
+                s.deviceMemoryUsed / 1048576.0, s.deviceMemoryReserved / 1048576.0,
+                static_cast<unsigned long long>(s.shaderCacheHits), static_cast<unsigned long long>(s.shaderCompiles));
+}
+
+int App::run() {
+    if (int rc = init(); rc != kExitSuccess) return rc;
+    const uint64_t frames = mOptions.frames ? *mOptions.frames : (mHeadless ? kDefaultHeadlessFrames : 0);
+    bool ok = true;
+    for (uint64_t i = 0; frames == 0 || i < frames; ++i) {
+        if (mWindow && mWindow->shouldClose()) break;
+        const bool last = frames != 0 && i + 1 == frames;
+        if (!frame(i, last) && last && !mOptions.screenshot.empty()) {
+            // The last frame was not drawn (minimised window): try again rather than skip the screenshot.
+            if (mWindow && !mWindow->shouldClose()) {
+                --i;
+                continue;
+            }
+            ok = false;
+        }
+    }
+    mRender->waitIdle();
+    reportTimings();
+    if (mRender->validationMessageCount() > 0) {
+        std::fprintf(stderr, "penumbra: %llu validation message(s)\n",
+                     static_cast<unsigned long long>(mRender->validationMessageCount()));
+        return kExitValidation;
+    }
+    return ok ? kExitSuccess : kExitFailure;
+}
+
+} // namespace penumbra

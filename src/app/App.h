@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "app/CameraController.h"
+#include "app/CommandLine.h"
+#include "app/DemoScenes.h"
+#include "app/EditorUi.h"
+#include "app/SettingsBinding.h"
+#include "penumbra/core/Log.h"
+#include "penumbra/core/ParameterRegistry.h"
+#include "penumbra/hierarchy/HierarchyContext.h"
+#include "penumbra/render/RenderContext.h"
+#include "penumbra/window/Window.h"
+
+#include <memory>
+#include <vector>
+
+namespace penumbra {
+
+// Owns the three contexts (Window, HierarchyContext, RenderContext) plus the editor, and runs
+// the loop. run() returns the process exit code (see CommandLine.h).
+class App {
+public:
+    explicit App(CommandLineOptions options);
+    ~App();
+    App(const App&) = delete;
+    App& operator=(const App&) = delete;
+
+    int run();
+
+private:
+    int init();
+    bool frame(uint64_t index, bool last);
+    bool switchScene(const std::string& name);
+    void reportTimings() const;
+    double simulationTime(uint64_t frameIndex) const;
+
+    CommandLineOptions mOptions;
+    Log mLog;
+    RenderSettings mSettings;
+    CameraSettings mCameraSettings;
+    ParameterRegistry mRegistry;
+    HierarchyContext mScene;
+    std::unique_ptr<Window> mWindow;
+    std::unique_ptr<EditorUi> mEditor;
+    std::unique_ptr<RenderContext> mRender;
+    LoadedScene mLoaded;
+    CameraController mCamera;
+    bool mHeadless = true;
+    double mStartSeconds = 0.0;
+    double mLastFrameSeconds = 0.0;
+    double mFirstFrameSeconds = -1.0;
+    std::vector<double> mCpuMs;
+    std::vector<std::array<double, size_t(PassId::Count)>> mGpuMs;
+};
+
+} // namespace penumbra

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "app/DemoScenes.h"
+
+#include "penumbra/hierarchy/Components.h"
+#include "penumbra/hierarchy/Primitives.h"
+#include "penumbra/render/RenderContext.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+
+namespace penumbra {
+namespace {
+
+// Collects what a scene creates; any failure unwinds through releaseScene().
+class SceneBuilder {
+public:
+    SceneBuilder(HierarchyContext& scene, RenderContext& render, LoadedScene& out)
+        : mScene(scene), mRender(render), mOut(out) {}
+
+    Result<MeshHandle> mesh(const MeshData& data, const std::string& name) {
+        auto m = mRender.createMesh(data, name);
+        if (m) mOut.meshes.push_back(*m);
+        return m;
+    }
+    Result<MaterialHandle> material(const std::string& name, glm::vec3 color, float spec, float shininess) {
+        MaterialDesc d;
+        d.name = name;
+        d.baseColor = glm::vec4(color, 1.0f);
+        d.specularStrength = spec;
+        d.shininess = shininess;
+        auto m = mRender.createMaterial(d);
+        if (m) mOut.materials.push_back(*m);
+        return m;
+    }
+    Entity object(const std::string& name, MeshHandle mesh, MaterialHandle material, glm::vec3 position,
+                  glm::vec3 scale = glm::vec3(1.0f), glm::quat rotation = glm::quat(1, 0, 0, 0)) {
+        Entity e = mScene.createEntity(name);
+        mScene.add(e, Transform{.position = position, .rotation = rotation, .scale = scale});
+        mScene.add(e, Render{.mesh = mesh, .material = material});
+        mOut.entities.push_back(e);
+        return e;
+    }
+    void cameraAndSun() {
+        mOut.camera = mScene.createEntity("Camera");
+        mScene.add(mOut.camera, Transform{});
+        mScene.add(mOut.camera, Camera{});
+        mOut.entities.push_back(mOut.camera);
+        mOut.sun = mScene.createEntity("Sun");
+        mScene.add(mOut.sun, Transform{});
+        mScene.add(mOut.sun, Light{.type = LightType::Directional});
+        mOut.entities.push_back(mOut.sun);
+    }
+
+private:
+    HierarchyContext& mScene;
+    RenderContext& mRender;
+    LoadedScene& mOut;
+};
+
+#define PENUMBRA_TRY(var, expr)                 \
+    auto var = (expr);                          \
+    if (!var) return var.error();
+
+Status buildDefault(SceneBuilder& b, LoadedScene& out) {
+    PENUMBRA_TRY(plane, b.mesh(makePlane(24.0f, 24.0f, 4), "ground"));
+    PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
+    PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 48, 24), "sphere"));
+    PENUMBRA_TRY(ground, b.material("ground", {0.4f, 0.4f, 0.36f}, 0.1f, 16.0f));
+    PENUMBRA_TRY(red, b.material("red", {0.75f, 0.18f, 0.12f}, 0.4f, 32.0f));
+    PENUMBRA_TRY(blue, b.material("blue", {0.15f, 0.3f, 0.8f}, 0.8f, 96.0f));
+    PENUMBRA_TRY(ivory, b.material("ivory", {0.85f, 0.8f, 0.7f}, 0.3f, 24.0f));
+    PENUMBRA_TRY(gold, b.material("gold", {0.85f, 0.62f, 0.2f}, 0.9f, 128.0f));
+    b.object("Ground", *plane, *ground, {0, 0, 0});
+    b.object("Crate", *cube, *red, {-3.0f, 1.0f, 0.5f}, glm::vec3(2.0f));
+    b.object("Crate lid", *cube, *ivory, {-3.0f, 2.5f, 0.5f}, glm::vec3(1.0f),
+             glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 1, 0)));
+    b.object("Sphere", *sphere, *blue, {1.0f, 1.0f, 1.5f});
+    b.object("Pillar", *cube, *ivory, {3.5f, 2.0f, -3.0f}, glm::vec3(0.8f, 4.0f, 0.8f));
+    b.object("Small sphere", *sphere, *gold, {-0.5f, 0.5f, -3.0f}, glm::vec3(0.5f));
+    b.object("Slab", *cube, *ivory, {4.0f, 0.25f, 3.0f}, glm::vec3(3.0f, 0.5f, 1.5f),
+             glm::angleAxis(glm::radians(-20.0f), glm::vec3(0, 1, 0)));
+    out.focus = {0.0f, 1.0f, 0.0f};
+    out.distance = 15.0f;
+    out.yawDeg = 35.0f;
+    out.pitchDeg = -28.0f;
+    return {};
+}
+
+Status buildTerrain(SceneBuilder& b, LoadedScene& out) {
+    auto height = [](float u, float v) {
+        return 1.2f * std::sin(u * 9.0f) * std::cos(v * 7.0f) + 0.6f * std::sin((u + v) * 17.0f);
+    };
+    PENUMBRA_TRY(grid, b.mesh(makeHeightmapGrid(128, 128, 40.0f, 40.0f, height), "terrain"));
+    PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
+    PENUMBRA_TRY(grass, b.material("grass", {0.3f, 0.5f, 0.22f}, 0.05f, 8.0f));
+    PENUMBRA_TRY(white, b.material("white", {0.9f, 0.9f, 0.9f}, 0.6f, 64.0f));
+    b.object("Terrain", *grid, *grass, {0, 0, 0});
+    for (int i = 0; i < 5; ++i) b.object("Ball " + std::to_string(i), *sphere, *white, {-8.0f + 4.0f * i, 3.5f, 0.0f});
+    out.focus = {0.0f, 1.0f, 0.0f};
+    out.distance = 26.0f;
+    out.yawDeg = 20.0f;
+    out.pitchDeg = -30.0f;
+    return {};
+}
+
+} // namespace
+
+std::vector<DemoSceneInfo> demoScenes() {
+    return {{"default", "ground plane and primitives casting shadows on each other, sky and sun"},
+            {"terrain", "a heightmap grid from a function with spheres above it"}};
+}
+
+Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render) {
+    LoadedScene out;
+    out.name = name;
+    SceneBuilder b(scene, render, out);
+    Status s;
+    if (name == "default") s = buildDefault(b, out);
+    else if (name == "terrain") s = buildTerrain(b, out);
+    else {
+        std::string names;
+        for (const auto& d : demoScenes()) names += std::string(names.empty() ? "" : ", ") + d.name;
+        s = Error{"--scene: unknown scene '" + name + "' (built-in scenes: " + names + ")"};
+    }
+    if (!s) {
+        releaseScene(out, scene, render);
+        return s.error();
+    }
+    b.cameraAndSun();
+    return out;
+}
+
+void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& render) {
+    for (Entity e : loaded.entities) scene.destroyEntity(e);
+    for (MaterialHandle m : loaded.materials) render.destroy(m);
+    for (MeshHandle m : loaded.meshes) render.destroy(m);
+    loaded = LoadedScene{};
+}
+
+void aimSun(HierarchyContext& scene, Entity sun, glm::vec3 toSun, glm::vec3 color, float intensity) {
+    Transform* t = scene.get<Transform>(sun);
+    Light* l = scene.get<Light>(sun);
+    if (!t || !l) return;
+    const glm::vec3 d = glm::normalize(toSun);
+    const glm::vec3 up = std::abs(d.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    t->rotation = glm::quatLookAt(-d, up); // -Z along the light's travel, +Z toward the sun
+    l->color = color;
+    l->intensity = intensity;
+}
+
+} // namespace penumbra

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "penumbra/core/Result.h"
+#include "penumbra/hierarchy/HierarchyContext.h"
+#include "penumbra/render/Material.h"
+
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+class RenderContext;
+
+struct DemoSceneInfo {
+    const char* name;
+    const char* description;
+};
+std::vector<DemoSceneInfo> demoScenes();
+
+// What a built scene owns, so that switching scenes releases exactly it.
+struct LoadedScene {
+    std::string name;
+    Entity camera;
+    Entity sun;
+    std::vector<Entity> entities;
+    std::vector<MeshHandle> meshes;
+    std::vector<MaterialHandle> materials;
+    glm::vec3 focus{0.0f};
+    float distance = 10.0f;
+    float yawDeg = 40.0f;
+    float pitchDeg = -25.0f;
+};
+
+// Builds a built-in scene; an unknown name is an error listing the scenes.
+Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render);
+void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& render);
+// Points the sun entity at the given direction (toward the sun) with the given light values.
+void aimSun(HierarchyContext& scene, Entity sun, glm::vec3 toSun, glm::vec3 color, float intensity);
+
+} // namespace penumbra

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#include "app/SettingsBinding.h"
+
+namespace penumbra {
+
+void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
+    r.addFloat("sun.azimuth", &s.sun.azimuthDeg, -360.0f, 360.0f, "sun azimuth in degrees (0 = +Z, 90 = +X)");
+    r.addFloat("sun.elevation", &s.sun.elevationDeg, -90.0f, 90.0f, "sun elevation above the horizon in degrees");
+    r.addColor("sun.color", &s.sun.color, "sun colour (linear)");
+    r.addFloat("sun.intensity", &s.sun.intensity, 0.0f, 100.0f, "sun radiance scale");
+    r.addColor("sun.ambientColor", &s.sun.ambientColor, "ambient (sky) colour");
+    r.addFloat("sun.ambient", &s.sun.ambientIntensity, 0.0f, 10.0f, "ambient intensity");
+
+    r.addBool("shadow.enabled", &s.shadow.enabled, "sun shadows");
+    r.addInt("shadow.resolution", &s.shadow.resolution, 256, 8192, "shadow map size in texels");
+    r.addEnum("shadow.filter", &s.shadow.pcfRadius, {"hard", "pcf3x3", "pcf5x5", "pcf7x7"}, "shadow filter");
+    r.addFloat("shadow.constantBias", &s.shadow.constantBias, 0.0f, 20.0f, "constant depth bias in texels");
+    r.addFloat("shadow.slopeBias", &s.shadow.slopeBias, 0.0f, 20.0f, "slope-scaled depth bias in texels");
+    r.addFloat("shadow.normalOffset", &s.shadow.normalOffset, 0.0f, 20.0f, "normal offset in texels");
+
+    r.addFloat("post.exposure", &s.post.exposureEv, -20.0f, 20.0f, "exposure in EV");
+    r.addEnum("tonemap.operator", &s.post.toneMapper, {"aces", "reinhard", "none"}, "tone-mapping operator");
+    r.addFloat("tonemap.whitePoint", &s.post.whitePoint, 0.1f, 100.0f, "extended Reinhard white point");
+    r.addBool("debug.nanView", &s.post.nanView, "mark NaN (magenta), Inf (cyan) and clipped (red) pixels");
+    r.addEnum("debug.view", &s.debugView, {"none", "normals", "albedo", "depth", "shadow", "lightspace"},
+              "debug view of the scene pass");
+
+    r.addBool("sky.enabled", &s.sky.enabled, "draw the sky");
+    r.addFloat("sky.sunDiscSize", &s.sky.sunDiscDegrees, 0.05f, 10.0f, "angular radius of the sun disc in degrees");
+    r.addFloat("sky.sunDiscScale", &s.sky.sunDiscScale, 0.0f, 1000.0f, "sun disc brightness");
+    r.addFloat("sky.glow", &s.sky.glowStrength, 0.0f, 100.0f, "glow around the sun");
+    r.addFloat("sky.glowExponent", &s.sky.glowExponent, 1.0f, 4096.0f, "glow falloff exponent");
+
+    r.addEnum("camera.mode", &c.mode, {"orbit", "fly"}, "camera controller");
+    r.addFloat("camera.fov", &c.verticalFovDeg, 10.0f, 120.0f, "vertical field of view in degrees");
+    r.addFloat("camera.speed", &c.moveSpeed, 0.1f, 100.0f, "fly speed in units per second");
+    r.addBool("render.vsync", &s.vsync, "wait for vertical sync when presenting (applies at start-up)");
+}
+
+} // namespace penumbra

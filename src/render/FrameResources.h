@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "render/vulkan/FrameLoop.h"
+#include "render/vulkan/GpuResources.h"
+
+#include <array>
+
+namespace penumbra {
+
+class VulkanDevice;
+
+// Descriptor layouts, pipeline layouts and the per-frame uniform buffers and frame sets
+// (set 0: FrameUniforms, shadow map, sky cubemap), plus the procedural sky cubemap.
+class FrameResources {
+public:
+    FrameResources(VulkanDevice& device, GpuResources& resources);
+    ~FrameResources();
+    FrameResources(const FrameResources&) = delete;
+    FrameResources& operator=(const FrameResources&) = delete;
+
+    VkDescriptorSetLayout frameSetLayout() const { return mFrameLayout; }
+    VkDescriptorSetLayout materialSetLayout() const { return mMaterialLayout; }
+    VkDescriptorSetLayout postSetLayout() const { return mPostLayout; }
+    VkPipelineLayout sceneLayout() const { return mSceneLayout; }
+    VkPipelineLayout postLayout() const { return mPostPipelineLayout; }
+
+    VkDescriptorSet frameSet(uint32_t frame) const { return mFrames[frame].set; }
+    void* uniforms(uint32_t frame) const { return mFrames[frame].uniforms.mapped(); }
+    // Points binding 1 of every frame set at the shadow map. Only while no frame is in flight.
+    void setShadowMap(VkImageView view, VkSampler sampler);
+
+private:
+    struct PerFrame {
+        GpuBuffer uniforms;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+    void createSky();
+
+    VulkanDevice& mDevice;
+    GpuResources& mResources;
+    VkDescriptorSetLayout mFrameLayout = VK_NULL_HANDLE;
+    VkDescriptorSetLayout mMaterialLayout = VK_NULL_HANDLE;
+    VkDescriptorSetLayout mPostLayout = VK_NULL_HANDLE;
+    VkPipelineLayout mSceneLayout = VK_NULL_HANDLE;
+    VkPipelineLayout mPostPipelineLayout = VK_NULL_HANDLE;
+    VkDescriptorPool mPool = VK_NULL_HANDLE;
+    VkSampler mSkySampler = VK_NULL_HANDLE;
+    GpuImage mSky;
+    std::array<PerFrame, kFramesInFlight> mFrames;
+};
+
+} // namespace penumbra

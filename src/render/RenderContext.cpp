@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: MIT
+#include "penumbra/render/RenderContext.h"
+
+#include "penumbra/window/Window.h"
+#include "render/FrameResources.h"
+#include "render/PipelineCache.h"
+#include "render/ResourceManager.h"
+#include "render/passes/ImGuiOverlay.h"
+#include "render/passes/PostPass.h"
+#include "render/passes/ScenePass.h"
+#include "render/passes/ShadowPass.h"
+#include "render/shader/ShaderLibrary.h"
+#include "render/vulkan/FrameLoop.h"
+#include "render/vulkan/MemoryAllocator.h"
+#include "render/vulkan/Readback.h"
+#include "render/vulkan/Surface.h"
+#include "render/vulkan/Swapchain.h"
+#include "render/vulkan/VulkanDevice.h"
+
+#include "interop.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace penumbra {
+
+const char* passName(PassId pass) {
+    switch (pass) {
+    case PassId::Shadow: return "shadow";
+    case PassId::Scene: return "scene";
+    case PassId::Post: return "post";
+    case PassId::Overlay: return "overlay";
+    case PassId::Count: break;
+    }
+    return "?";
+}
+
+RenderContext::RenderContext(const RenderConfig& config, Log& log) : mConfig(config), mLog(log) {}
+
+Result<std::unique_ptr<RenderContext>> RenderContext::create(const RenderConfig& config, Log& log) {
+    std::unique_ptr<RenderContext> rc(new RenderContext(config, log));
+    if (Status s = rc->init(); !s) return s.error();
+    return rc;
+}
+
+Result<std::vector<std::string>> RenderContext::listDevices(Log& log) {
+    auto devices = VulkanDevice::listDevices(log);
+    if (!devices) return devices.error();
+    std::vector<std::string> out;
+    for (const auto& d : *devices)
+        out.push_back(d.name + " (" + d.type + ", Vulkan " + std::to_string(VK_API_VERSION_MAJOR(d.apiVersion)) + "." +
+                      std::to_string(VK_API_VERSION_MINOR(d.apiVersion)) + ", " + d.driver + ")");
+    return out;
+}
+
+Status RenderContext::init() {
+    DeviceConfig dc;
+    dc.validation = mConfig.validation;
+    dc.deviceSubstring = mConfig.deviceSubstring;
+    if (mConfig.window) {
+        dc.instanceExtensions = surfaceInstanceExtensions();
+        Window* window = mConfig.window;
+        dc.createSurface = [window](VkInstance instance) { return createWindowSurface(instance, *window); };
+    }
+    auto device = VulkanDevice::create(dc, mLog);
+    if (!device) return device.error();
+    mDevice = std::move(*device);
+    mAllocator = std::make_unique<MemoryAllocator>(*mDevice);
+    mResources = std::make_unique<GpuResources>(*mDevice, *mAllocator);
+
+    VkExtent2D extent{mConfig.width, mConfig.height};
+    std::function<VkExtent2D()> framebufferSize;
+    if (mConfig.window) {
+        Window* window = mConfig.window;
+        framebufferSize = [window] { return VkExtent2D{window->framebufferWidth(), window->framebufferHeight()}; };
+        extent = framebufferSize();
+        mSwapchain = std::make_unique<Swapchain>(*mDevice, extent, mConfig.vsync);
+        extent = mSwapchain->extent();
+    }
+    mFrames = std::make_unique<FrameLoop>(*mDevice, *mResources, mSwapchain.get(), extent, framebufferSize);
+    mShaders = std::make_unique<ShaderLibrary>(
+        PENUMBRA_SHADER_DIR, mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
+    // Compile every built-in shader up front: a broken shader tree is a start-up error, not an abort.
+    for (const char* name : {"scene.vert", "scene.frag", "shadow.vert", "fullscreen.vert", "sky.frag", "post.frag"})
+        if (auto s = mShaders->get(name); !s) return s.error();
+    mPipelines = std::make_unique<PipelineCache>(*mDevice, *mShaders, *mFrames);
+    mFrameResources = std::make_unique<FrameResources>(*mDevice, *mResources);
+    mManager = std::make_unique<ResourceManager>(*mDevice, *mResources, *mFrames, *mPipelines,
+                                                 mFrameResources->materialSetLayout(), mFrameResources->sceneLayout(),
+                                                 ScenePass::kHdrFormat, ScenePass::kDepthFormat);
+    mShadowPass = std::make_unique<ShadowPass>(*mDevice, *mResources, *mPipelines, *mFrameResources,
+                                               static_cast<uint32_t>(RenderSettings{}.shadow.resolution));
+    mScenePass = std::make_unique<ScenePass>(*mDevice, *mResources, *mPipelines, *mFrameResources, extent);
+    mPostPass = std::make_unique<PostPass>(*mDevice, *mPipelines, *mFrameResources);
+    mPostPass->setInput(mScenePass->hdr());
+    if (mConfig.ui) mOverlay = std::make_unique<ImGuiOverlay>(*mDevice, *mResources, mFrames->targetFormat());
+    return {};
+}
+
+RenderContext::~RenderContext() {
+    if (!mDevice) return;
+    if (mFrames) mFrames->waitIdle();
+    // Reverse creation order; every member below needs the device.
+    mOverlay.reset();
+    mPostPass.reset();
+    mScenePass.reset();
+    mShadowPass.reset();
+    mManager.reset();
+    mFrameResources.reset();
+    mPipelines.reset();
+    mShaders.reset();
+    mFrames.reset();
+    mSwapchain.reset();
+    mResources.reset();
+    mAllocator.reset();
+    mDevice.reset();
+}
+
+Result<MeshHandle> RenderContext::createMesh(const MeshData& mesh, const std::string& name) {
+    return mManager->createMesh(mesh, name);
+}
+void RenderContext::destroy(MeshHandle mesh) { mManager->destroy(mesh); }
+bool RenderContext::meshBounds(MeshHandle mesh, glm::vec3& outMin, glm::vec3& outMax) const {
+    const GpuMesh* m = mManager->mesh(mesh);
+    if (!m) return false;
+    outMin = m->boundsMin;
+    outMax = m->boundsMax;
+    return true;
+}
+Result<TextureHandle> RenderContext::createTexture(const Image8& image, bool srgb, const std::string& name) {
+    return mManager->createTexture(image, srgb, name);
+}
+Result<TextureHandle> RenderContext::loadTexture(const std::string& path, bool srgb) {
+    auto image = readImage8(path);
+    if (!image) return image.error();
+    return mManager->createTexture(*image, srgb, path);
+}
+void RenderContext::destroy(TextureHandle texture) { mManager->destroy(texture); }
+Result<MaterialHandle> RenderContext::createMaterial(const MaterialDesc& desc) { return mManager->createMaterial(desc); }
+void RenderContext::destroy(MaterialHandle material) { mManager->destroy(material); }
+size_t RenderContext::liveResourceCount() const { return mManager->liveCount(); }
+
+void RenderContext::reloadChangedShaders() {
+    auto changed = mShaders->pollChanges();
+    if (!changed.empty()) mPipelines->reload(changed);
+}
+
+void RenderContext::resizeHeadless(uint32_t width, uint32_t height) {
+    if (mSwapchain) return;
+    mFrames->resizeHeadless({width, height});
+}
+
+void RenderContext::notifyWindowResized() { mFrames->invalidateSwapchain(); }
+void RenderContext::waitIdle() { mFrames->waitIdle(); }
+uint64_t RenderContext::validationMessageCount() const { return mDevice->validationMessageCount(); }
+std::string RenderContext::deviceName() const { return mDevice->info().name; }
+uint32_t RenderContext::targetWidth() const { return mFrames->targetExtent().width; }
+uint32_t RenderContext::targetHeight() const { return mFrames->targetExtent().height; }
+
+RenderStats RenderContext::stats() const {
+    RenderStats s;
+    const auto& ms = mFrames->passMs();
+    for (size_t i = 0; i < s.gpuMs.size(); ++i) {
+        s.gpuMs[i] = ms[i];
+        if (ms[i] > 0) s.gpuTotalMs += ms[i];
+    }
+    s.frames = mFramesRendered;
+    const MemoryStats mem = mAllocator->stats();
+    s.deviceMemoryReserved = mem.reservedBytes;
+    s.deviceMemoryUsed = mem.usedBytes;
+    s.drawCalls = mDrawCalls;
+    s.shaderCacheHits = mShaders->cacheHits();
+    s.shaderCompiles = mShaders->compiles();
+    return s;
+}
+
+namespace {
+
+gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, const ShadowPass::LightFit& light,
+                                uint32_t shadowResolution, bool shadowsOn) {
+    gpu::FrameUniforms u{};
+    u.view = view.view;
+    u.proj = view.proj;
+    u.viewProj = view.proj * view.view;
+    u.invViewProj = glm::inverse(u.viewProj);
+    u.lightViewProj = light.viewProj;
+    u.cameraPosition = glm::vec4(view.cameraPosition, float(view.time));
+    u.sunDirection = glm::vec4(glm::normalize(view.sunDirection), view.sunIntensity);
+    u.sunColor = glm::vec4(view.sunColor, 0.0f);
+    u.ambientColor = glm::vec4(s.sun.ambientColor * s.sun.ambientIntensity, 0.0f);
+    const float texelWorld = light.width / float(shadowResolution);
+    const float texelDepth = texelWorld / light.depthRange;
+    u.shadowParams = {shadowsOn ? 1.0f : 0.0f, float(std::clamp(s.shadow.pcfRadius, 0, 3)), 1.0f / float(shadowResolution),
+                      s.shadow.normalOffset * texelWorld};
+    u.shadowBias = {s.shadow.constantBias * texelDepth, s.shadow.slopeBias * texelDepth, 10.0f, 0.0f};
+    u.skyParams = {std::cos(glm::radians(s.sky.sunDiscDegrees)), s.sky.sunDiscScale, s.sky.glowStrength,
+                   s.sky.glowExponent};
+    u.skyHorizon = {1.0f, 1.0f, 1.0f, 0.0f};
+    u.debug = {s.debugView, 0, 0, 0};
+    return u;
+}
+
+} // namespace
+
+bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture) {
+    const uint32_t shadowRes = static_cast<uint32_t>(std::clamp(settings.shadow.resolution, 16, 16384));
+    if (shadowRes != mShadowPass->resolution()) {
+        mFrames->waitIdle();
+        mShadowPass->resize(shadowRes);
+    }
+    std::optional<Frame> frame = mFrames->begin();
+    if (!frame) return false;
+    if (frame->target.extent.width != mScenePass->extent().width ||
+        frame->target.extent.height != mScenePass->extent().height) {
+        // The window (or headless size) changed: the HDR targets follow. Waiting idle here is
+        // rare and keeps the post pass's descriptor set simple.
+        mFrames->waitIdle();
+        mScenePass->resize(frame->target.extent);
+        mPostPass->setInput(mScenePass->hdr());
+    }
+
+    const bool hasCasters = std::any_of(view.draws.begin(), view.draws.end(), [](const DrawItem& d) { return d.castShadows; });
+    const bool shadowsOn = settings.shadow.enabled && hasCasters;
+    const ShadowPass::LightFit light = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
+    const gpu::FrameUniforms uniforms = makeUniforms(view, settings, light, shadowRes, shadowsOn);
+    std::memcpy(mFrameResources->uniforms(frame->index), &uniforms, sizeof(uniforms));
+    VkDescriptorSet frameSet = mFrameResources->frameSet(frame->index);
+    VkCommandBuffer cmd = frame->cmd;
+
+    if (shadowsOn) {
+        mFrames->beginPass(*frame, uint32_t(PassId::Shadow));
+        mShadowPass->record(cmd, view, *mManager, frameSet, mDrawCalls);
+        mFrames->endPass(*frame, uint32_t(PassId::Shadow));
+    }
+    mFrames->beginPass(*frame, uint32_t(PassId::Scene));
+    mScenePass->record(cmd, view, settings, *mManager, frameSet, mDrawCalls);
+    mFrames->endPass(*frame, uint32_t(PassId::Scene));
+    mFrames->beginPass(*frame, uint32_t(PassId::Post));
+    mPostPass->record(cmd, frame->target, settings.post);
+    mFrames->endPass(*frame, uint32_t(PassId::Post));
+
+    Readback readback(*mResources);
+    if (capture.display && !capture.includeUi) readback.recordDisplay(cmd, frame->target);
+    if (mOverlay) {
+        mFrames->beginPass(*frame, uint32_t(PassId::Overlay));
+        mOverlay->record(cmd, frame->target);
+        mFrames->endPass(*frame, uint32_t(PassId::Overlay));
+    }
+    if (capture.display && capture.includeUi) readback.recordDisplay(cmd, frame->target);
+    if (capture.hdr) readback.recordHdr(cmd, mScenePass->hdr());
+    if (mSwapchain)
+        transitionImage(cmd, frame->target.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                        VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+    mFrames->end(*frame, readback.pending());
+    if (capture.display) mCapturedDisplay = readback.display();
+    if (capture.hdr) mCapturedHdr = readback.hdr();
+    mFramesRendered++;
+    return true;
+}
+
+} // namespace penumbra

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+#include "render/passes/ShadowPass.h"
+
+#include "render/FrameResources.h"
+#include "render/PipelineCache.h"
+#include "render/ResourceManager.h"
+#include "render/vulkan/Pipelines.h"
+#include "render/vulkan/VulkanDevice.h"
+
+#include "interop.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+
+namespace penumbra {
+
+ShadowPass::ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCache& pipelines, FrameResources& frame,
+                       uint32_t resolution)
+    : mDevice(device), mResources(resources), mPipelines(pipelines), mFrame(frame) {
+    // Lavapipe and others may not filter D32 linearly; then PCF runs on nearest comparisons.
+    const bool linear = device.formatSupports(kFormat, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+    mSampler = createSampler(device,
+                             {.filter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
+                              .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER,
+                              .compare = true},
+                             "penumbra.sampler.shadow");
+    PipelineKey key{.vertexShader = "shadow.vert",
+                    .vertexInput = VertexInput::PositionOnly,
+                    .cullMode = VK_CULL_MODE_NONE,
+                    .depthFormat = kFormat,
+                    .layout = frame.sceneLayout(),
+                    .name = "pipeline.shadow"};
+    auto p = pipelines.acquire(key);
+    if (!p) vkCheckFailed(VK_ERROR_INITIALIZATION_FAILED, p.error().message.c_str(), __FILE__, __LINE__);
+    mPipeline = *p;
+    createMap(resolution);
+}
+
+ShadowPass::~ShadowPass() {
+    mResources.destroyNow(mMap);
+    vkDestroySampler(mDevice.device(), mSampler, nullptr);
+}
+
+void ShadowPass::createMap(uint32_t resolution) {
+    mMap = mResources.createImage({.extent = {resolution, resolution},
+                                   .format = kFormat,
+                                   .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
+                                  "penumbra.shadow.map");
+    // The map is always bound; give it a valid layout before the first shadow pass runs.
+    mResources.immediateSubmit([&](VkCommandBuffer cmd) {
+        transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    mFrame.setShadowMap(mMap.view, mSampler);
+}
+
+void ShadowPass::resize(uint32_t resolution) {
+    if (resolution == this->resolution()) return;
+    mResources.destroyNow(mMap);
+    createMap(resolution);
+}
+
+ShadowPass::LightFit ShadowPass::fitLight(glm::vec3 toSun, glm::vec3 bmin, glm::vec3 bmax) {
+    const glm::vec3 centre = 0.5f * (bmin + bmax);
+    const float radius = std::max(0.5f * glm::length(bmax - bmin), 0.5f);
+    const glm::vec3 dir = glm::normalize(toSun);
+    // lookAt degenerates when the light is parallel to the up vector.
+    const glm::vec3 up = std::abs(dir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    const glm::mat4 view = glm::lookAt(centre + dir * (2.0f * radius), centre, up);
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner{(i & 1) ? bmax.x : bmin.x, (i & 2) ? bmax.y : bmin.y, (i & 4) ? bmax.z : bmin.z};
+        const glm::vec3 p = glm::vec3(view * glm::vec4(corner, 1.0f));
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const float margin = 0.01f * radius;
+    LightFit fit;
+    fit.viewProj =
+        glm::ortho(lo.x - margin, hi.x + margin, lo.y - margin, hi.y + margin, -hi.z - margin, -lo.z + margin) * view;
+    fit.width = std::max(hi.x - lo.x, hi.y - lo.y) + 2.0f * margin;
+    fit.depthRange = hi.z - lo.z + 2.0f * margin;
+    return fit;
+}
+
+void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
+                        const ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls) {
+    transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    const VkExtent2D extent = mMap.desc.extent;
+    VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                    .imageView = mMap.view,
+                                    .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                    .clearValue = {.depthStencil = {1.0f, 0}}};
+    VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                       .renderArea = {{0, 0}, extent},
+                       .layerCount = 1,
+                       .pDepthAttachment = &depth};
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0, 0, float(extent.width), float(extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mPipeline));
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mFrame.sceneLayout(), 0, 1, &frameSet, 0, nullptr);
+    for (const DrawItem& d : view.draws) {
+        if (!d.castShadows) continue;
+        const GpuMesh* mesh = resources.mesh(d.mesh);
+        if (!mesh) continue;
+        gpu::DrawPush push{};
+        push.model = d.world;
+        vkCmdPushConstants(cmd, mFrame.sceneLayout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(push), &push);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &mesh->vertices.buffer, &offset);
+        vkCmdBindIndexBuffer(cmd, mesh->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, mesh->indexCount, 1, 0, 0, 0);
+        drawCalls++;
+    }
+    vkCmdEndRendering(cmd);
+    transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+} // namespace penumbra

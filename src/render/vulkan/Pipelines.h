@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "render/vulkan/VkCheck.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+class VulkanDevice;
+
+enum class VertexInput : uint8_t { None, PositionOnly, Full };
+
+// Everything a graphics pipeline for dynamic rendering depends on. Viewport, scissor and depth
+// bias are always dynamic state.
+struct GraphicsPipelineDesc {
+    const std::vector<uint32_t>* vertexSpirv = nullptr;
+    const std::vector<uint32_t>* fragmentSpirv = nullptr; // null: depth-only
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VertexInput vertexInput = VertexInput::Full;
+    VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
+    bool depthTest = true;
+    bool depthWrite = true;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    bool depthBias = false;
+    bool alphaBlend = false;
+    std::vector<VkFormat> colorFormats;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    std::string name;
+};
+
+VkPipeline createGraphicsPipeline(VulkanDevice& device, const GraphicsPipelineDesc& desc);
+VkShaderModule createShaderModule(VulkanDevice& device, const std::vector<uint32_t>& spirv, const std::string& name);
+
+struct PushRange {
+    uint32_t size;
+    VkShaderStageFlags stages;
+};
+VkPipelineLayout createPipelineLayout(VulkanDevice& device, const std::vector<VkDescriptorSetLayout>& sets,
+                                      PushRange push, const std::string& name);
+
+struct BindingDesc {
+    uint32_t binding;
+    VkDescriptorType type;
+    VkShaderStageFlags stages;
+};
+VkDescriptorSetLayout createSetLayout(VulkanDevice& device, const std::vector<BindingDesc>& bindings,
+                                      const std::string& name);
+// A pool sized for `sets` copies of the given bindings.
+VkDescriptorPool createDescriptorPool(VulkanDevice& device, const std::vector<BindingDesc>& bindings, uint32_t sets,
+                                      const std::string& name);
+VkDescriptorSet allocateSet(VulkanDevice& device, VkDescriptorPool pool, VkDescriptorSetLayout layout,
+                            const std::string& name);
+void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler,
+                VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+void writeUniformBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
+                        VkDeviceSize size);
+
+struct SamplerDesc {
+    VkFilter filter = VK_FILTER_LINEAR;
+    VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    bool compare = false; // depth comparison (LESS_OR_EQUAL), for shadow maps
+    bool mipmaps = false;
+    float anisotropy = 1.0f;
+};
+VkSampler createSampler(VulkanDevice& device, const SamplerDesc& desc, const std::string& name);
+
+} // namespace penumbra
