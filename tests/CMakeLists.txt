@@ -1,5 +1,4 @@
 # SPDX-License-Identifier: MIT
-include(GoogleTest)
 set(PENUMBRA_TEST_ENV
   "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
   "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
@@ -20,8 +19,9 @@ function(penumbra_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_include_directories(${T_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main penumbra_warnings)
-  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${PENUMBRA_TEST_ENV}")
+  # One ctest entry per executable: gtest_discover_tests would split the ENVIRONMENT list.
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME} --gtest_color=no)
+  set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${PENUMBRA_TEST_ENV}")
 endfunction()
 
 add_library(penumbra_test_support STATIC
