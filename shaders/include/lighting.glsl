@@ -9,6 +9,8 @@
 // tan(angle to the sun), both in units of one texel's depth footprint.
 float shadowFactor(vec3 worldPos, vec3 n) {
     if (frame.shadowParams.x < 0.5) return 1.0;
+    // Faces turned away from the sun get no direct light whatever the map says.
+    if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
     float ndl = clamp(dot(n, frame.sunDirection.xyz), 0.02, 1.0);
     float tanTheta = min(sqrt(1.0 - ndl * ndl) / ndl, frame.shadowBias.z);
     float bias = frame.shadowBias.x + frame.shadowBias.y * tanTheta;
@@ -19,10 +21,25 @@ float shadowFactor(vec3 worldPos, vec3 n) {
     vec2 uv = p.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
     int r = int(frame.shadowParams.y);
-    float texel = frame.shadowParams.z;
+    if (r == 0) return texture(shadowMap, vec3(uv, p.z));
+    // Box PCF over the (2r+1)^2 texels around the one containing uv, four comparisons per
+    // textureGather: (r+1)^2 gathers instead of (2r+1)^2 samples (depth formats are not
+    // linearly filterable on every device, lavapipe included, so bilinear PCF is not portable).
+    float res = 1.0 / frame.shadowParams.z;
+    vec2 centre = floor(uv * res);
     float sum = 0.0;
-    for (int y = -r; y <= r; ++y)
-        for (int x = -r; x <= r; ++x) sum += texture(shadowMap, vec3(uv + vec2(x, y) * texel, p.z));
+    for (int j = 0; j <= r; ++j) {
+        float y0 = centre.y - float(r) + 2.0 * float(j);
+        float wy1 = (2 * j + 1 <= 2 * r) ? 1.0 : 0.0; // the last pair may stick out of the box
+        for (int i = 0; i <= r; ++i) {
+            float x0 = centre.x - float(r) + 2.0 * float(i);
+            float wx1 = (2 * i + 1 <= 2 * r) ? 1.0 : 0.0;
+            // The gather footprint is texels (x0..x0+1, y0..y0+1); components are
+            // (x0,y0+1), (x0+1,y0+1), (x0+1,y0), (x0,y0).
+            vec4 g = textureGather(shadowMap, (vec2(x0, y0) + 1.0) / res, p.z);
+            sum += dot(g, vec4(wy1, wx1 * wy1, wx1, 1.0));
+        }
+    }
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 

@@ -93,7 +93,7 @@ bool App::switchScene(const std::string& name) {
     return true;
 }
 
-bool App::frame(uint64_t index, bool last) {
+App::FrameResult App::frame(uint64_t index, bool last) {
     const double wallNow = nowSeconds();
     const double realDt = mLastFrameSeconds > 0 ? wallNow - mLastFrameSeconds : kFixedDt;
     mLastFrameSeconds = wallNow;
@@ -104,7 +104,7 @@ bool App::frame(uint64_t index, bool last) {
         mWindow->pollEvents();
         if (mWindow->minimized()) {
             mWindow->waitEvents();
-            return false;
+            return FrameResult::Skipped;
         }
         if (mWindow->consumeResized()) mRender->notifyWindowResized();
         if (mWindow->keyPressed(Key::F1) && mEditor) mEditor->toggle();
@@ -145,11 +145,11 @@ bool App::frame(uint64_t index, bool last) {
     if (capture) {
         if (Status s = writePng(mOptions.screenshot, mRender->capturedDisplay()); !s) {
             std::fprintf(stderr, "penumbra: --screenshot: %s\n", s.error().message.c_str());
-            return false;
+            return FrameResult::Failed;
         }
         mLog.info("app", "wrote " + mOptions.screenshot);
     }
-    return drawn;
+    return drawn ? FrameResult::Drawn : FrameResult::Skipped;
 }
 
 void App::reportTimings() const {
@@ -165,9 +165,11 @@ void App::reportTimings() const {
         for (size_t i = skip; i < mGpuMs.size(); ++i)
             if (mGpuMs[i][p] >= 0) v.push_back(mGpuMs[i][p]);
         if (v.empty()) std::printf("  gpu %-8s skipped\n", passName(PassId(p)));
-        else std::printf("  gpu %-8s median %.3f ms\n", passName(PassId(p)), median(v));
+        else std::printf("  gpu %-8s median %.3f ms (%zu frames)\n", passName(PassId(p)), median(v), v.size());
     }
     const RenderStats s = mRender->stats();
+    std::printf("  shadow map rendered in %llu of %zu frames (static shadows are cached; --set shadow.cache=false)\n",
+                static_cast<unsigned long long>(mRender->stats().shadowRenders), mCpuMs.size());
     std::printf("  device memory %.1f MiB used, %.1f MiB reserved; shaders: %llu from cache, %llu compiled\n",
                 s.deviceMemoryUsed / 1048576.0, s.deviceMemoryReserved / 1048576.0,
                 static_cast<unsigned long long>(s.shaderCacheHits), static_cast<unsigned long long>(s.shaderCompiles));
@@ -180,14 +182,13 @@ int App::run() {
     for (uint64_t i = 0; frames == 0 || i < frames; ++i) {
         if (mWindow && mWindow->shouldClose()) break;
         const bool last = frames != 0 && i + 1 == frames;
-        if (!frame(i, last) && last && !mOptions.screenshot.empty()) {
-            // The last frame was not drawn (minimised window): try again rather than skip the screenshot.
-            if (mWindow && !mWindow->shouldClose()) {
-                --i;
-                continue;
-            }
+        const FrameResult r = frame(i, last);
+        if (r == FrameResult::Failed) {
             ok = false;
+            break;
         }
+        // A frame that was not drawn (minimised window) does not count toward --frames.
+        if (r == FrameResult::Skipped && frames != 0 && !(mWindow && mWindow->shouldClose())) --i;
     }
     mRender->waitIdle();
     reportTimings();

@@ -29,7 +29,8 @@ public:
 
 private:
     int init();
-    bool frame(uint64_t index, bool last);
+    enum class FrameResult { Drawn, Skipped, Failed };
+    FrameResult frame(uint64_t index, bool last);
     bool switchScene(const std::string& name);
     void reportTimings() const;
     double simulationTime(uint64_t frameIndex) const;

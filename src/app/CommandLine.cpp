@@ -46,7 +46,7 @@ constexpr std::array kFlags = {
     FlagInfo{Flag::Headless, "--headless", "", false, "render offscreen without opening a window"},
     FlagInfo{Flag::Size, "--size", "WxH", true, "window or render size in pixels, each 1..16384 (default: 1280x720)"},
     FlagInfo{Flag::Frames, "--frames", "N", true, "render N frames (1..10000000), then exit"},
-    FlagInfo{Flag::Time, "--time", "SECONDS", true, "fix the scene clock at SECONDS (for reproducible frames)"},
+    FlagInfo{Flag::Time, "--time", "SECONDS", true, "fixed clock: frame k is simulated at SECONDS + k/60 (reproducible images)"},
     FlagInfo{Flag::Screenshot, "--screenshot", "FILE.png", true, "save the last rendered frame as a PNG file"},
     FlagInfo{Flag::Ui, "--ui", "", false, "show the editor UI"},
     FlagInfo{Flag::Validation, "--validation", "", false, "enable the Vulkan validation layers"},
@@ -284,12 +284,14 @@ std::string commandLineUsage() {
         "\n"
         "Exit codes:\n"
         "  0  success\n"
-        "  1  runtime failure (scene failed to load, no usable GPU, rendering or screenshot failed)\n"
-        "  2  command-line error (unknown flag, bad value, unknown --set key or rejected --set value)\n"
+        "  1  runtime failure (no usable GPU, rendering or screenshot failed)\n"
+        "  2  bad arguments or bad input (unknown flag, bad value, unknown --set key, rejected --set value,\n"
+        "     unknown scene, no device matching --device); the message says what and where\n"
+        "  3  the validation layer (--validation) reported at least one message\n"
         "\n"
         "Examples:\n"
         "  penumbra --scene default --ui\n"
-        "  penumbra --scene models/helmet.glb --size 1920x1080 --set tonemap.operator=aces\n"
+        "  penumbra --scene terrain --size 1920x1080 --set tonemap.operator=reinhard\n"
         "  penumbra --headless --frames 1 --time 2.5 --screenshot out.png\n"
         "  penumbra --list-devices\n";
     return usage;

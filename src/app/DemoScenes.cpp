@@ -118,7 +118,10 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     Status s;
     if (name == "default") s = buildDefault(b, out);
     else if (name == "terrain") s = buildTerrain(b, out);
-    else {
+    else if (name.find('.') != std::string::npos) {
+        s = Error{"--scene: '" + name + "': loading scene and glTF files is not implemented yet; "
+                  "use a built-in scene (--list-scenes)"};
+    } else {
         std::string names;
         for (const auto& d : demoScenes()) names += std::string(names.empty() ? "" : ", ") + d.name;
         s = Error{"--scene: unknown scene '" + name + "' (built-in scenes: " + names + ")"};

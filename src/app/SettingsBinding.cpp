@@ -12,6 +12,7 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("sun.ambient", &s.sun.ambientIntensity, 0.0f, 10.0f, "ambient intensity");
 
     r.addBool("shadow.enabled", &s.shadow.enabled, "sun shadows");
+    r.addBool("shadow.cache", &s.shadow.cacheStatic, "skip re-rendering the shadow map while nothing it shows changed");
     r.addInt("shadow.resolution", &s.shadow.resolution, 256, 8192, "shadow map size in texels");
     r.addEnum("shadow.filter", &s.shadow.pcfRadius, {"hard", "pcf3x3", "pcf5x5", "pcf7x7"}, "shadow filter");
     r.addFloat("shadow.constantBias", &s.shadow.constantBias, 0.0f, 20.0f, "constant depth bias in texels");

@@ -169,12 +169,31 @@ RenderStats RenderContext::stats() const {
     s.deviceMemoryReserved = mem.reservedBytes;
     s.deviceMemoryUsed = mem.usedBytes;
     s.drawCalls = mDrawCalls;
+    s.shadowRenders = mShadowRenders;
     s.shaderCacheHits = mShaders->cacheHits();
     s.shaderCompiles = mShaders->compiles();
     return s;
 }
 
 namespace {
+
+// Identity of what a shadow map shows: light matrix, resolution and every caster's mesh and
+// world matrix (FNV-1a over the raw bits). Never 0.
+uint64_t shadowKey(const SceneView& view, const glm::mat4& lightViewProj, uint32_t resolution) {
+    uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* data, size_t size) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (size_t i = 0; i < size; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    mix(&lightViewProj, sizeof(lightViewProj));
+    mix(&resolution, sizeof(resolution));
+    for (const DrawItem& d : view.draws) {
+        if (!d.castShadows) continue;
+        mix(&d.mesh.bits, sizeof(d.mesh.bits));
+        mix(&d.world, sizeof(d.world));
+    }
+    return h ? h : 1;
+}
 
 gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, const ShadowPass::LightFit& light,
                                 uint32_t shadowResolution, bool shadowsOn) {
@@ -207,6 +226,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     if (shadowRes != mShadowPass->resolution()) {
         mFrames->waitIdle();
         mShadowPass->resize(shadowRes);
+        mShadowKey = 0;
     }
     std::optional<Frame> frame = mFrames->begin();
     if (!frame) return false;
@@ -227,7 +247,10 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame->index);
     VkCommandBuffer cmd = frame->cmd;
 
-    if (shadowsOn) {
+    const uint64_t key = shadowsOn ? shadowKey(view, light.viewProj, shadowRes) : 0;
+    if (shadowsOn && !(settings.shadow.cacheStatic && key == mShadowKey)) {
+        mShadowKey = key;
+        mShadowRenders++;
         mFrames->beginPass(*frame, uint32_t(PassId::Shadow));
         mShadowPass->record(cmd, view, *mManager, frameSet, mDrawCalls);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));

@@ -51,6 +51,7 @@ struct RenderStats {
     uint64_t deviceMemoryReserved = 0; // bytes in device-memory blocks
     uint64_t deviceMemoryUsed = 0;
     uint64_t drawCalls = 0;
+    uint64_t shadowRenders = 0; // frames whose shadow map was (re)rendered
     uint64_t shaderCacheHits = 0;
     uint64_t shaderCompiles = 0;
 };
@@ -128,6 +129,8 @@ private:
     ImageF mCapturedHdr;
     uint64_t mFramesRendered = 0;
     uint64_t mDrawCalls = 0;
+    uint64_t mShadowRenders = 0;
+    uint64_t mShadowKey = 0; // what the current shadow map shows; 0 = nothing valid
 };
 
 } // namespace penumbra

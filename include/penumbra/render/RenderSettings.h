@@ -20,6 +20,7 @@ struct SunSettings {
 
 struct ShadowSettings {
     bool enabled = true;
+    bool cacheStatic = true; // keep the map while the sun and the casters do not move
     // 2048 texels over the default scene's ~30-unit bounds is ~1.5 cm a texel: crisp contact
     // shadows at 16 MiB of D32; larger buys nothing visible there.
     int resolution = 2048;
