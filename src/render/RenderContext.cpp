@@ -136,7 +136,19 @@ Result<TextureHandle> RenderContext::loadTexture(const std::string& path, bool s
     return mManager->createTexture(*image, srgb, path);
 }
 void RenderContext::destroy(TextureHandle texture) { mManager->destroy(texture); }
+Result<TextureHandle> RenderContext::createTexture(const TextureDesc& desc, const void* pixels, size_t bytes) {
+    return mManager->createTexture(desc, pixels, bytes);
+}
 Result<MaterialHandle> RenderContext::createMaterial(const MaterialDesc& desc) { return mManager->createMaterial(desc); }
+Result<BufferHandle> RenderContext::createBuffer(const BufferDesc& desc, const void* data) {
+    return mManager->createBuffer(desc, data);
+}
+Status RenderContext::updateBuffer(BufferHandle buffer, const void* data, uint64_t size, uint64_t offset) {
+    return mManager->updateBuffer(buffer, data, size, offset);
+}
+void RenderContext::destroy(BufferHandle buffer) { mManager->destroy(buffer); }
+Result<SamplerHandle> RenderContext::createSampler(const SamplerDescription& desc) { return mManager->createSampler(desc); }
+void RenderContext::destroy(SamplerHandle sampler) { mManager->destroy(sampler); }
 void RenderContext::destroy(MaterialHandle material) { mManager->destroy(material); }
 size_t RenderContext::liveResourceCount() const { return mManager->liveCount(); }
 

@@ -6,7 +6,9 @@
 #include "render/vulkan/Pipelines.h"
 #include "render/vulkan/VulkanDevice.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace penumbra {
 namespace {
@@ -32,7 +34,7 @@ ResourceManager::ResourceManager(VulkanDevice& device, GpuResources& resources, 
                                  VkPipelineLayout sceneLayout, VkFormat hdrFormat, VkFormat depthFormat)
     : mDevice(device), mResources(resources), mFrames(frames), mPipelines(pipelines), mMaterialLayout(materialLayout),
       mSceneLayout(sceneLayout), mHdrFormat(hdrFormat), mDepthFormat(depthFormat) {
-    mSampler = createSampler(device,
+    mSampler = penumbra::createSampler(device,
                              {.filter = VK_FILTER_LINEAR, .address = VK_SAMPLER_ADDRESS_MODE_REPEAT, .mipmaps = false},
                              "penumbra.sampler.material");
     mWhite = resources.createImage({.extent = {1, 1},
@@ -47,6 +49,8 @@ ResourceManager::~ResourceManager() {
     VkDevice dev = mDevice.device();
     mMaterials.forEach([&](MaterialHandle, GpuMaterial& m) { vkDestroyDescriptorPool(dev, m.pool, nullptr); });
     mTextures.forEach([&](TextureHandle, GpuTexture& t) { mResources.destroyNow(t.image); });
+    mBuffers.forEach([&](BufferHandle, GpuBuffer& b) { mResources.destroyNow(b); });
+    mSamplers.forEach([&](SamplerHandle, VkSampler& s) { vkDestroySampler(dev, s, nullptr); });
     mMeshes.forEach([&](MeshHandle, GpuMesh& m) {
         mResources.destroyNow(m.vertices);
         mResources.destroyNow(m.indices);
@@ -100,6 +104,118 @@ Result<TextureHandle> ResourceManager::createTexture(const Image8& image, bool s
                                        "texture." + name);
     mResources.uploadImage(tex.image, image.rgba.data(), image.rgba.size());
     return mTextures.create(std::move(tex));
+}
+
+namespace {
+
+VkFormat toVk(TextureFormat f) {
+    switch (f) {
+    case TextureFormat::Rgba8Srgb: return VK_FORMAT_R8G8B8A8_SRGB;
+    case TextureFormat::Rgba8Unorm: return VK_FORMAT_R8G8B8A8_UNORM;
+    case TextureFormat::Rgba16Float: return VK_FORMAT_R16G16B16A16_SFLOAT;
+    case TextureFormat::Depth32: return VK_FORMAT_D32_SFLOAT;
+    }
+    return VK_FORMAT_R8G8B8A8_SRGB;
+}
+
+size_t texelBytes(TextureFormat f) { return f == TextureFormat::Rgba16Float ? 8 : 4; }
+
+VkBufferUsageFlags toVk(BufferUsage u) {
+    switch (u) {
+    case BufferUsage::Vertex: return VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    case BufferUsage::Index: return VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
+    case BufferUsage::Uniform: return VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+    case BufferUsage::Storage: return VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    case BufferUsage::Staging: return VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    }
+    return 0;
+}
+
+} // namespace
+
+Result<TextureHandle> ResourceManager::createTexture(const TextureDesc& d, const void* pixels, size_t bytes) {
+    const bool depth = d.format == TextureFormat::Depth32;
+    if (d.width == 0 || d.height == 0 || d.width > 16384 || d.height > 16384)
+        return Error{"texture '" + d.name + "': size " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                     " is outside 1..16384"};
+    if (d.cube && d.width != d.height) return Error{"texture '" + d.name + "': cube faces must be square"};
+    if (d.depthAttachment && !depth) return Error{"texture '" + d.name + "': a depth attachment needs Depth32"};
+    if (depth && pixels) return Error{"texture '" + d.name + "': depth textures cannot be uploaded"};
+    const size_t expected = size_t(d.width) * d.height * texelBytes(d.format) * (d.cube ? 6 : 1);
+    if (pixels && bytes != expected)
+        return Error{"texture '" + d.name + "': " + std::to_string(bytes) + " bytes given, " + std::to_string(expected) +
+                     " expected"};
+    VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    if (d.colorAttachment) usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    if (d.depthAttachment) usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    if (depth) usage &= ~VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    GpuTexture tex;
+    tex.image = mResources.createImage({.extent = {d.width, d.height}, .format = toVk(d.format), .usage = usage,
+                                        .cube = d.cube},
+                                       "texture." + d.name);
+    if (pixels) {
+        mResources.uploadImage(tex.image, pixels, bytes);
+    } else {
+        // Defined layout for sampling even before anything is rendered into it.
+        const VkImageLayout layout =
+            depth ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        mResources.immediateSubmit([&](VkCommandBuffer cmd) {
+            transitionImage(cmd, tex.image, VK_IMAGE_LAYOUT_UNDEFINED, layout, VK_PIPELINE_STAGE_2_NONE, 0,
+                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+        });
+    }
+    return mTextures.create(std::move(tex));
+}
+
+Result<BufferHandle> ResourceManager::createBuffer(const BufferDesc& d, const void* data) {
+    if (d.size == 0 || d.size > (1ull << 31)) return Error{"buffer '" + d.name + "': size must be 1 byte .. 2 GiB"};
+    const bool host = d.hostVisible || d.usage == BufferUsage::Staging;
+    GpuBuffer b = mResources.createBuffer(d.size, toVk(d.usage) | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                          host ? MemoryUsage::Upload : MemoryUsage::GpuOnly, "buffer." + d.name);
+    if (data) {
+        if (host) std::memcpy(b.mapped(), data, d.size);
+        else mResources.uploadBuffer(b, data, d.size);
+    }
+    return mBuffers.create(b);
+}
+
+Status ResourceManager::updateBuffer(BufferHandle h, const void* data, uint64_t size, uint64_t offset) {
+    const GpuBuffer* b = mBuffers.get(h);
+    if (!b) return Error{"updateBuffer: stale or invalid buffer handle"};
+    if (offset > b->size || size > b->size - offset)
+        return Error{"updateBuffer: range " + std::to_string(offset) + "+" + std::to_string(size) + " exceeds " +
+                     std::to_string(b->size) + " bytes"};
+    if (b->mapped()) {
+        // The caller must not write a range a frame in flight still reads (per-frame regions).
+        std::memcpy(static_cast<char*>(b->mapped()) + offset, data, size);
+    } else {
+        mResources.uploadBuffer(*b, data, size, offset);
+    }
+    return {};
+}
+
+void ResourceManager::destroy(BufferHandle h) {
+    if (auto b = mBuffers.destroy(h)) mFrames.graveyard().buffers.push_back(*b);
+}
+
+Result<SamplerHandle> ResourceManager::createSampler(const SamplerDescription& d) {
+    const VkSamplerAddressMode address = d.address == SamplerAddress::Repeat        ? VK_SAMPLER_ADDRESS_MODE_REPEAT
+                                         : d.address == SamplerAddress::ClampToEdge ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE
+                                                                                    : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    VkPhysicalDeviceFeatures features{};
+    vkGetPhysicalDeviceFeatures(mDevice.physical(), &features);
+    const float maxAniso = features.samplerAnisotropy ? mDevice.properties().limits.maxSamplerAnisotropy : 1.0f;
+    VkSampler s = penumbra::createSampler(mDevice,
+                                          {.filter = d.filter == SamplerFilter::Linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
+                                           .address = address,
+                                           .compare = d.depthCompare,
+                                           .anisotropy = std::clamp(d.anisotropy, 1.0f, std::max(1.0f, maxAniso))},
+                                          "sampler." + d.name);
+    return mSamplers.create(s);
+}
+
+void ResourceManager::destroy(SamplerHandle h) {
+    if (auto s = mSamplers.destroy(h)) mFrames.graveyard().samplers.push_back(*s);
 }
 
 void ResourceManager::destroy(TextureHandle h) {

@@ -5,6 +5,7 @@
 #include "penumbra/core/MeshData.h"
 #include "penumbra/core/Result.h"
 #include "penumbra/render/Material.h"
+#include "penumbra/render/ResourceTypes.h"
 #include "render/vulkan/GpuResources.h"
 
 #include <string>
@@ -49,6 +50,13 @@ public:
     const GpuMesh* mesh(MeshHandle h) const { return mMeshes.get(h); }
 
     Result<TextureHandle> createTexture(const Image8& image, bool srgb, const std::string& name);
+    Result<TextureHandle> createTexture(const TextureDesc& desc, const void* pixels, size_t bytes);
+    Result<BufferHandle> createBuffer(const BufferDesc& desc, const void* data);
+    Status updateBuffer(BufferHandle h, const void* data, uint64_t size, uint64_t offset);
+    void destroy(BufferHandle h);
+    const GpuBuffer* buffer(BufferHandle h) const { return mBuffers.get(h); }
+    Result<SamplerHandle> createSampler(const SamplerDescription& desc);
+    void destroy(SamplerHandle h);
     void destroy(TextureHandle h);
     const GpuTexture* texture(TextureHandle h) const { return mTextures.get(h); }
 
@@ -56,7 +64,9 @@ public:
     void destroy(MaterialHandle h);
     const GpuMaterial* material(MaterialHandle h) const { return mMaterials.get(h); }
 
-    size_t liveCount() const { return mMeshes.size() + mTextures.size() + mMaterials.size(); }
+    size_t liveCount() const {
+        return mMeshes.size() + mTextures.size() + mMaterials.size() + mBuffers.size() + mSamplers.size();
+    }
 
 private:
     VulkanDevice& mDevice;
@@ -72,6 +82,8 @@ private:
     HandlePool<GpuMesh, MeshTag> mMeshes;
     HandlePool<GpuTexture, TextureTag> mTextures;
     HandlePool<GpuMaterial, MaterialTag> mMaterials;
+    HandlePool<GpuBuffer, BufferTag> mBuffers;
+    HandlePool<VkSampler, SamplerTag> mSamplers;
 };
 
 } // namespace penumbra

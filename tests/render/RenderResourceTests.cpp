@@ -115,6 +115,45 @@ TEST_F(RenderResources, ShadowResolutionAndTargetSizeChangeMidRun) {
     releaseScene(*built, mScene, *mRender);
 }
 
+TEST_F(RenderResources, BuffersTexturesAndSamplersOfEveryKind) {
+    createRender(32, 32);
+    const size_t baseline = mRender->liveResourceCount();
+    std::vector<float> data(256, 1.5f);
+    for (BufferUsage u : {BufferUsage::Vertex, BufferUsage::Index, BufferUsage::Uniform, BufferUsage::Storage,
+                          BufferUsage::Staging}) {
+        for (bool host : {false, true}) {
+            auto b = mRender->createBuffer({.usage = u, .size = data.size() * 4, .hostVisible = host}, data.data());
+            ASSERT_TRUE(b.ok()) << b.error().message;
+            EXPECT_TRUE(mRender->updateBuffer(*b, data.data(), 64, 128).ok());
+            EXPECT_FALSE(mRender->updateBuffer(*b, data.data(), 64, data.size() * 4 - 8).ok()) << "range past the end";
+            mRender->destroy(*b);
+            EXPECT_FALSE(mRender->updateBuffer(*b, data.data(), 4, 0).ok()) << "stale handle";
+        }
+    }
+    EXPECT_FALSE(mRender->createBuffer({.size = 0}).ok());
+
+    std::vector<uint8_t> cube(6 * 8 * 8 * 4, 128);
+    auto c = mRender->createTexture({.width = 8, .height = 8, .format = TextureFormat::Rgba8Srgb, .cube = true},
+                                    cube.data(), cube.size());
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_FALSE(mRender->createTexture({.width = 8, .height = 8, .cube = true}, cube.data(), cube.size() - 4).ok());
+    EXPECT_FALSE(mRender->createTexture({.width = 8, .height = 4, .cube = true}, nullptr, 0).ok());
+    auto colour = mRender->createTexture({.width = 64, .height = 32, .format = TextureFormat::Rgba16Float,
+                                          .colorAttachment = true}, nullptr, 0);
+    auto depth = mRender->createTexture({.width = 64, .height = 32, .format = TextureFormat::Depth32,
+                                         .depthAttachment = true}, nullptr, 0);
+    ASSERT_TRUE(colour.ok() && depth.ok());
+    auto sampler = mRender->createSampler({.filter = SamplerFilter::Nearest, .address = SamplerAddress::ClampToEdge,
+                                           .anisotropy = 8.0f});
+    auto shadowSampler = mRender->createSampler({.depthCompare = true});
+    ASSERT_TRUE(sampler.ok() && shadowSampler.ok());
+    EXPECT_EQ(mRender->liveResourceCount(), baseline + 5);
+    for (TextureHandle t : {*c, *colour, *depth}) mRender->destroy(t);
+    mRender->destroy(*sampler);
+    mRender->destroy(*shadowSampler);
+    EXPECT_EQ(mRender->liveResourceCount(), baseline);
+}
+
 TEST_F(RenderResources, DefaultSceneFitsTheDeviceMemoryBudgetAt720p) {
     createRender(1280, 720);
     auto built = buildDemoScene("default", mScene, *mRender);

@@ -5,6 +5,7 @@
 #include "penumbra/core/MeshData.h"
 #include "penumbra/core/Result.h"
 #include "penumbra/render/Material.h"
+#include "penumbra/render/ResourceTypes.h"
 #include "penumbra/render/RenderSettings.h"
 #include "penumbra/render/SceneView.h"
 
@@ -82,8 +83,16 @@ public:
     Result<TextureHandle> createTexture(const Image8& image, bool srgb, const std::string& name);
     Result<TextureHandle> loadTexture(const std::string& path, bool srgb);
     void destroy(TextureHandle texture);
+    // Any size and format; `pixels` (may be null) holds every face/texel tightly packed.
+    Result<TextureHandle> createTexture(const TextureDesc& desc, const void* pixels, size_t bytes);
     Result<MaterialHandle> createMaterial(const MaterialDesc& desc);
     void destroy(MaterialHandle material);
+    Result<BufferHandle> createBuffer(const BufferDesc& desc, const void* data = nullptr);
+    // Writes [offset, offset+size) of the buffer (host-visible: directly; else through staging).
+    Status updateBuffer(BufferHandle buffer, const void* data, uint64_t size, uint64_t offset = 0);
+    void destroy(BufferHandle buffer);
+    Result<SamplerHandle> createSampler(const SamplerDescription& desc);
+    void destroy(SamplerHandle sampler);
     size_t liveResourceCount() const;
 
     // Records and submits one frame. Returns false when nothing could be drawn (minimised window).
