@@ -21,6 +21,7 @@ void main() {
     if (bad) hdr = vec3(0.0);
     vec3 c = max(hdr, vec3(0.0)) * post.params.x;
     vec3 mapped = tonemap(c, int(post.params.y), post.params.z);
+    if (post.grading.w > 0.5) mapped = gradeHsv(mapped, post.grading.x, post.grading.y, post.grading.z);
     if (post.params.w > 0.5 && any(greaterThan(c, vec3(1.0)))) mapped = mix(mapped, vec3(1, 0, 0), 0.5);
     // The target is an sRGB format: the hardware encodes linear -> sRGB on store.
     outColor = vec4(mapped, 1.0);

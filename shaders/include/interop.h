@@ -24,6 +24,8 @@ using mat4 = glm::mat4;
 #define PENUMBRA_TONEMAP_ACES 0
 #define PENUMBRA_TONEMAP_REINHARD 1
 #define PENUMBRA_TONEMAP_NONE 2
+#define PENUMBRA_TONEMAP_HABLE 3
+#define PENUMBRA_TONEMAP_NEUTRAL 4
 
 struct FrameUniforms {
     mat4 view;
@@ -49,14 +51,15 @@ struct DrawPush {
 };
 
 struct PostPush {
-    vec4 params;          // x = exposure multiplier (2^EV), y = tone mapper, z = Reinhard white point, w = debug NaN view
+    vec4 params;          // x = exposure multiplier (2^EV), y = tone mapper, z = white point (Reinhard, Hable), w = debug NaN view
+    vec4 grading;         // x = hue shift (turns), y = saturation scale, z = value scale, w = 1 if grading is on
 };
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
 static_assert(sizeof(penumbra::gpu::FrameUniforms) == 5 * 64 + 8 * 16 + 16);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
-static_assert(sizeof(penumbra::gpu::PostPush) == 16);
+static_assert(sizeof(penumbra::gpu::PostPush) == 32);
 #endif
 
 #endif

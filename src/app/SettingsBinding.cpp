@@ -20,8 +20,12 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("shadow.normalOffset", &s.shadow.normalOffset, 0.0f, 20.0f, "normal offset in texels");
 
     r.addFloat("post.exposure", &s.post.exposureEv, -20.0f, 20.0f, "exposure in EV");
-    r.addEnum("tonemap.operator", &s.post.toneMapper, {"aces", "reinhard", "none"}, "tone-mapping operator");
-    r.addFloat("tonemap.whitePoint", &s.post.whitePoint, 0.1f, 100.0f, "extended Reinhard white point");
+    r.addEnum("tonemap.operator", &s.post.toneMapper, {"aces", "reinhard", "none", "hable", "neutral"},
+              "tone-mapping operator (ACES Narkowicz fit, extended Reinhard, clamp, Hable/Uncharted 2, Khronos PBR Neutral)");
+    r.addFloat("tonemap.whitePoint", &s.post.whitePoint, 0.1f, 100.0f, "white point of extended Reinhard and Hable");
+    r.addFloat("post.hueShift", &s.post.hueShiftDeg, -180.0f, 180.0f, "HSV grading: hue rotation in degrees");
+    r.addFloat("post.saturation", &s.post.saturation, 0.0f, 4.0f, "HSV grading: saturation scale");
+    r.addFloat("post.value", &s.post.value, 0.0f, 4.0f, "HSV grading: value (brightness) scale");
     r.addBool("debug.nanView", &s.post.nanView, "mark NaN (magenta), Inf (cyan) and clipped (red) pixels");
     r.addEnum("debug.view", &s.debugView, {"none", "normals", "albedo", "depth", "shadow", "lightspace"},
               "debug view of the scene pass");

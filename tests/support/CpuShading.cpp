@@ -141,4 +141,66 @@ glm::vec3 displayedColor(glm::vec3 hdr, float exposureEv) {
     return out;
 }
 
+
+glm::vec3 hableFilmic(glm::vec3 c, float whitePoint) {
+    auto f = [](double x) {
+        const double A = 0.15, B = 0.50, C = 0.10, D = 0.20, E = 0.02, F = 0.30;
+        return ((x * (A * x + C * B) + D * E) / (x * (A * x + B) + D * F)) - E / F;
+    };
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) out[i] = float(std::clamp(f(c[i]) / f(whitePoint), 0.0, 1.0));
+    return out;
+}
+
+glm::vec3 khronosPbrNeutral(glm::vec3 c) {
+    const double startCompression = 0.8 - 0.04, desaturation = 0.15;
+    double r = c.r, g = c.g, b = c.b;
+    const double x = std::min(r, std::min(g, b));
+    const double offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+    r -= offset;
+    g -= offset;
+    b -= offset;
+    const double peak = std::max(r, std::max(g, b));
+    if (peak >= startCompression) {
+        const double d = 1.0 - startCompression;
+        const double newPeak = 1.0 - d * d / (peak + d - startCompression);
+        r *= newPeak / peak;
+        g *= newPeak / peak;
+        b *= newPeak / peak;
+        const double w = 1.0 - 1.0 / (desaturation * (peak - newPeak) + 1.0);
+        r += (newPeak - r) * w;
+        g += (newPeak - g) * w;
+        b += (newPeak - b) * w;
+    }
+    return glm::clamp(glm::vec3(float(r), float(g), float(b)), 0.0f, 1.0f);
+}
+
+glm::vec3 gradeHsv(glm::vec3 rgb, float hueShiftDeg, float saturation, float value) {
+    // RGB -> HSV (hue in degrees), textbook hexcone model.
+    const float mx = std::max(rgb.r, std::max(rgb.g, rgb.b)), mn = std::min(rgb.r, std::min(rgb.g, rgb.b));
+    const float delta = mx - mn;
+    float h = 0.0f;
+    if (delta > 0.0f) {
+        if (mx == rgb.r) h = 60.0f * std::fmod((rgb.g - rgb.b) / delta + 6.0f, 6.0f);
+        else if (mx == rgb.g) h = 60.0f * ((rgb.b - rgb.r) / delta + 2.0f);
+        else h = 60.0f * ((rgb.r - rgb.g) / delta + 4.0f);
+    }
+    float s = mx > 0.0f ? delta / mx : 0.0f, v = mx;
+    h = std::fmod(h + hueShiftDeg + 720.0f, 360.0f);
+    s = std::clamp(s * saturation, 0.0f, 1.0f);
+    v = std::clamp(v * value, 0.0f, 1.0f);
+    // HSV -> RGB by sector.
+    const float cc = v * s, hp = h / 60.0f, xx = cc * (1.0f - std::abs(std::fmod(hp, 2.0f) - 1.0f));
+    glm::vec3 out;
+    switch (int(hp) % 6) {
+    case 0: out = {cc, xx, 0}; break;
+    case 1: out = {xx, cc, 0}; break;
+    case 2: out = {0, cc, xx}; break;
+    case 3: out = {0, xx, cc}; break;
+    case 4: out = {xx, 0, cc}; break;
+    default: out = {cc, 0, xx}; break;
+    }
+    return out + glm::vec3(v - cc);
+}
+
 } // namespace penumbra

@@ -55,4 +55,12 @@ uint8_t toUnorm8(float v);
 // What the post pass shows with the ACES tone mapper: sRGB-encoded ACES(hdr * 2^exposureEv).
 glm::vec3 displayedColor(glm::vec3 hdr, float exposureEv);
 
+// Hable (Uncharted 2) filmic curve with A..F = 0.15, 0.50, 0.10, 0.20, 0.02, 0.30, divided by the
+// curve at the white point, clamped to [0, 1].
+glm::vec3 hableFilmic(glm::vec3 c, float whitePoint);
+// Khronos PBR Neutral tone mapper (reference implementation of the 2024 specification).
+glm::vec3 khronosPbrNeutral(glm::vec3 c);
+// HSV grading: hue rotated by degrees, saturation and value scaled (clamped to [0, 1]).
+glm::vec3 gradeHsv(glm::vec3 rgb, float hueShiftDeg, float saturation, float value);
+
 } // namespace penumbra

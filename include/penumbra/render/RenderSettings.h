@@ -6,7 +6,7 @@
 
 namespace penumbra {
 
-enum class ToneMapper : int { Aces = 0, Reinhard = 1, None = 2 };
+enum class ToneMapper : int { Aces = 0, Reinhard = 1, None = 2, Hable = 3, Neutral = 4 };
 enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace };
 
 struct SunSettings {
@@ -35,8 +35,12 @@ struct ShadowSettings {
 struct PostSettings {
     float exposureEv = 0.0f;
     int toneMapper = static_cast<int>(ToneMapper::Aces);
-    float whitePoint = 4.0f; // extended Reinhard
+    float whitePoint = 4.0f; // extended Reinhard and Hable: the input that maps to white
     bool nanView = false;
+    // HSV grading after tone mapping.
+    float hueShiftDeg = 0.0f;
+    float saturation = 1.0f;
+    float value = 1.0f;
 };
 
 struct SkySettings {

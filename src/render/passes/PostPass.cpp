@@ -68,6 +68,8 @@ void PostPass::record(VkCommandBuffer cmd, const FrameTarget& target, const Post
     gpu::PostPush push{};
     push.params = {std::exp2(settings.exposureEv), float(settings.toneMapper), settings.whitePoint,
                    settings.nanView ? 1.0f : 0.0f};
+    const bool grading = settings.hueShiftDeg != 0.0f || settings.saturation != 1.0f || settings.value != 1.0f;
+    push.grading = {settings.hueShiftDeg / 360.0f, settings.saturation, settings.value, grading ? 1.0f : 0.0f};
     vkCmdPushConstants(cmd, mFrame.postLayout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
