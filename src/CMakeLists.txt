@@ -2,6 +2,7 @@
 # penumbra_core: core + hierarchy, no Vulkan, GLFW or glslang (CPU tests link only this).
 add_library(penumbra_core STATIC
   core/Log.cpp
+  core/Gerstner.cpp
   core/MeshData.cpp
   core/Image.cpp
   core/ParameterRegistry.cpp

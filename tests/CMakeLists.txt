@@ -35,6 +35,7 @@ penumbra_add_test(NAME penumbra_core_tests LIBS penumbra_core penumbra_test_supp
   core/HandlePoolTests.cpp
   core/ParameterRegistryTests.cpp
   core/ImageTests.cpp
+  core/GerstnerTests.cpp
   hierarchy/ComponentPoolTests.cpp
   hierarchy/HierarchyContextTests.cpp
   hierarchy/PrimitivesTests.cpp

@@ -4,5 +4,15 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/RenderResourceTests.cpp
   render/DefaultSceneTests.cpp
   render/GoldenImageTests.cpp
+  render/ToneMappingTests.cpp
+  render/WaterTests.cpp
   support/HeadlessFixture.cpp
 )
+penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES
+  window/WindowedSmokeTests.cpp
+  support/XvfbServer.cpp
+)
+penumbra_add_test(NAME penumbra_cli_tests LIBS penumbra_engine TIMEOUT 300 SOURCES
+  app/CliBinaryTests.cpp
+)
+add_dependencies(penumbra_cli_tests penumbra)

@@ -44,6 +44,16 @@ struct FrameUniforms {
     ivec4 debug;          // x = debug view
 };
 
+#define PENUMBRA_MAX_WAVES 8
+
+struct WaterUniforms {
+    vec4 waves[PENUMBRA_MAX_WAVES]; // xy = direction, z = amplitude, w = wavenumber (2 pi / wavelength)
+    vec4 phase[PENUMBRA_MAX_WAVES]; // x = phase rate (speed * wavenumber), y = effective steepness Q
+    ivec4 count;                    // x = active waves
+    vec4 deepColor;                 // rgb, w = Fresnel F0
+    vec4 shallowColor;              // rgb, w = sun highlight shininess
+};
+
 struct DrawPush {
     mat4 model;
     vec4 baseColor;       // rgb albedo (linear), a = opacity
@@ -59,6 +69,7 @@ struct PostPush {
 } // namespace penumbra::gpu
 static_assert(sizeof(penumbra::gpu::FrameUniforms) == 5 * 64 + 8 * 16 + 16);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
+static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 8 * 16 + 3 * 16);
 static_assert(sizeof(penumbra::gpu::PostPush) == 32);
 #endif
 

@@ -52,6 +52,8 @@ public:
         mOut.entities.push_back(mOut.sun);
     }
 
+    HierarchyContext& scene() { return mScene; }
+
 private:
     HierarchyContext& mScene;
     RenderContext& mRender;
@@ -104,11 +106,39 @@ Status buildTerrain(SceneBuilder& b, LoadedScene& out) {
     return {};
 }
 
+Status buildWater(SceneBuilder& b, LoadedScene& out, RenderContext& render) {
+    // The grid is displaced in water.vert; 2 subdivisions a metre resolve the shortest default wave.
+    PENUMBRA_TRY(grid, b.mesh(makePlane(60.0f, 60.0f, 160), "water"));
+    PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
+    PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
+    MaterialDesc water;
+    water.name = "water";
+    water.vertexShader = "water.vert";
+    water.fragmentShader = "water.frag";
+    water.cull = CullMode::None;
+    auto waterMaterial = render.createMaterial(water);
+    if (!waterMaterial) return waterMaterial.error();
+    out.materials.push_back(*waterMaterial);
+    PENUMBRA_TRY(stone, b.material("stone", {0.45f, 0.42f, 0.38f}, 0.1f, 16.0f));
+    PENUMBRA_TRY(buoy, b.material("buoy", {0.8f, 0.25f, 0.1f}, 0.5f, 48.0f));
+    Entity sea = b.object("Sea", *grid, *waterMaterial, {0, 0, 0});
+    b.scene().get<Render>(sea)->castShadows = false; // the shadow pass does not displace the grid
+    b.object("Pier post", *cube, *stone, {-4.0f, 1.0f, -2.0f}, glm::vec3(0.8f, 5.0f, 0.8f));
+    b.object("Pier post 2", *cube, *stone, {-1.0f, 1.0f, -5.0f}, glm::vec3(0.8f, 5.0f, 0.8f));
+    b.object("Buoy", *sphere, *buoy, {3.0f, 0.4f, 1.0f}, glm::vec3(0.7f));
+    out.focus = {0.0f, 0.5f, 0.0f};
+    out.distance = 22.0f;
+    out.yawDeg = 10.0f;
+    out.pitchDeg = -14.0f;
+    return {};
+}
+
 } // namespace
 
 std::vector<DemoSceneInfo> demoScenes() {
     return {{"default", "ground plane and primitives casting shadows on each other, sky and sun"},
-            {"terrain", "a heightmap grid from a function with spheres above it"}};
+            {"terrain", "a heightmap grid from a function with spheres above it"},
+            {"water", "Gerstner waves with Fresnel sky reflection, sun glints and a depth colour"}};
 }
 
 Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render) {
@@ -118,6 +148,7 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     Status s;
     if (name == "default") s = buildDefault(b, out);
     else if (name == "terrain") s = buildTerrain(b, out);
+    else if (name == "water") s = buildWater(b, out, render);
     else if (name.find('.') != std::string::npos) {
         s = Error{"--scene: '" + name + "': loading scene and glTF files is not implemented yet; "
                   "use a built-in scene (--list-scenes)"};

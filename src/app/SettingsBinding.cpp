@@ -36,6 +36,24 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("sky.glow", &s.sky.glowStrength, 0.0f, 100.0f, "glow around the sun");
     r.addFloat("sky.glowExponent", &s.sky.glowExponent, 1.0f, 4096.0f, "glow falloff exponent");
 
+    r.addBool("water.enabled", &s.water.enabled, "animate the water surface (off: flat)");
+    r.addInt("water.waves", &s.water.waveCount, 1, kMaxGerstnerWaves, "number of Gerstner waves summed");
+    r.addFloat("water.steepness", &s.water.steepness, 0.0f, 2.0f, "global steepness scale of every wave");
+    r.addBool("water.clamp", &s.water.clampSteepness, "clamp steepness so the surface never loops (sum Q w A <= 1)");
+    r.addColor("water.deepColor", &s.water.deepColor, "body colour along long optical paths");
+    r.addColor("water.shallowColor", &s.water.shallowColor, "body colour looking straight down");
+    r.addFloat("water.fresnelF0", &s.water.fresnelF0, 0.0f, 1.0f, "reflectance at normal incidence");
+    r.addFloat("water.sunShininess", &s.water.sunShininess, 1.0f, 4096.0f, "sun glint exponent");
+    for (int i = 0; i < kMaxGerstnerWaves; ++i) {
+        GerstnerWave& w = s.water.waves[size_t(i)];
+        const std::string k = "water.wave" + std::to_string(i) + ".";
+        r.addFloat(k + "amplitude", &w.amplitude, 0.0f, 10.0f, "wave amplitude in metres");
+        r.addFloat(k + "wavelength", &w.wavelength, 0.05f, 500.0f, "wavelength in metres");
+        r.addFloat(k + "direction", &w.directionDeg, -360.0f, 360.0f, "travel direction in degrees (0 = +X)");
+        r.addFloat(k + "speed", &w.speed, 0.0f, 50.0f, "phase speed in metres per second");
+        r.addFloat(k + "steepness", &w.steepness, 0.0f, 2.0f, "steepness Q before the global scale and the clamp");
+    }
+
     r.addEnum("camera.mode", &c.mode, {"orbit", "fly"}, "camera controller");
     r.addFloat("camera.fov", &c.verticalFovDeg, 10.0f, 120.0f, "vertical field of view in degrees");
     r.addFloat("camera.speed", &c.moveSpeed, 0.1f, 100.0f, "fly speed in units per second");

@@ -19,7 +19,10 @@ const std::vector<BindingDesc> kFrameBindings{
     {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+    {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
+    {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
 };
+constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write
 constexpr uint32_t kSkyFaceSize = 32;
 
 // Direction through texel (s, t) in [-1, 1] of cube face `face` (Vulkan/GL cube conventions).
@@ -58,6 +61,8 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
                                                "penumbra.pipelineLayout.post");
     createSky();
     mPool = createDescriptorPool(device, kFrameBindings, kFramesInFlight, "penumbra.pool.frame");
+    mCapture = resources.createBuffer(kCaptureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::Readback,
+                                      "penumbra.capture.positions");
     for (uint32_t i = 0; i < kFramesInFlight; ++i) {
         PerFrame& f = mFrames[i];
         const std::string n = "penumbra.frame" + std::to_string(i);
@@ -66,12 +71,20 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
         f.set = allocateSet(device, mPool, mFrameLayout, n + ".set");
         writeUniformBuffer(device, f.set, 0, f.uniforms.buffer, sizeof(gpu::FrameUniforms));
         writeImage(device, f.set, 2, mSky.view, mSkySampler);
+        f.water = resources.createBuffer(sizeof(gpu::WaterUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                         MemoryUsage::Upload, n + ".water");
+        writeUniformBuffer(device, f.set, 3, f.water.buffer, sizeof(gpu::WaterUniforms));
+        writeStorageBuffer(device, f.set, 4, mCapture.buffer, kCaptureBytes);
     }
 }
 
 FrameResources::~FrameResources() {
     VkDevice dev = mDevice.device();
-    for (PerFrame& f : mFrames) mResources.destroyNow(f.uniforms);
+    for (PerFrame& f : mFrames) {
+        mResources.destroyNow(f.uniforms);
+        mResources.destroyNow(f.water);
+    }
+    mResources.destroyNow(mCapture);
     mResources.destroyNow(mSky);
     vkDestroySampler(dev, mSkySampler, nullptr);
     vkDestroyDescriptorPool(dev, mPool, nullptr);
@@ -104,6 +117,12 @@ void FrameResources::createSky() {
     mResources.uploadImage(mSky, texels.data(), texels.size() * sizeof(uint16_t));
     mSkySampler = createSampler(mDevice, {.filter = VK_FILTER_LINEAR, .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE},
                                 "penumbra.sampler.sky");
+}
+
+std::vector<glm::vec4> FrameResources::capturedPositions(size_t count) const {
+    count = std::min<size_t>(count, kCaptureBytes / sizeof(glm::vec4));
+    const auto* p = static_cast<const glm::vec4*>(mCapture.mapped());
+    return std::vector<glm::vec4>(p, p + count);
 }
 
 void FrameResources::setShadowMap(VkImageView view, VkSampler sampler) {

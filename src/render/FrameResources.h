@@ -3,7 +3,10 @@
 #include "render/vulkan/FrameLoop.h"
 #include "render/vulkan/GpuResources.h"
 
+#include <glm/glm.hpp>
+
 #include <array>
+#include <vector>
 
 namespace penumbra {
 
@@ -26,12 +29,16 @@ public:
 
     VkDescriptorSet frameSet(uint32_t frame) const { return mFrames[frame].set; }
     void* uniforms(uint32_t frame) const { return mFrames[frame].uniforms.mapped(); }
+    void* waterUniforms(uint32_t frame) const { return mFrames[frame].water.mapped(); }
+    // What capture shaders (water_capture.vert) wrote; read only after the frame completed.
+    std::vector<glm::vec4> capturedPositions(size_t count) const;
     // Points binding 1 of every frame set at the shadow map. Only while no frame is in flight.
     void setShadowMap(VkImageView view, VkSampler sampler);
 
 private:
     struct PerFrame {
         GpuBuffer uniforms;
+        GpuBuffer water;
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     void createSky();
@@ -46,6 +53,7 @@ private:
     VkDescriptorPool mPool = VK_NULL_HANDLE;
     VkSampler mSkySampler = VK_NULL_HANDLE;
     GpuImage mSky;
+    GpuBuffer mCapture;
     std::array<PerFrame, kFramesInFlight> mFrames;
 };
 

@@ -231,6 +231,21 @@ gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, 
     return u;
 }
 
+gpu::WaterUniforms makeWaterUniforms(const WaterSettings& w) {
+    gpu::WaterUniforms u{};
+    int count = 0;
+    const auto terms = gerstnerTerms(w, count);
+    for (int i = 0; i < count; ++i) {
+        const GerstnerTerm& t = terms[size_t(i)];
+        u.waves[i] = {t.direction.x, t.direction.y, t.amplitude, t.wavenumber};
+        u.phase[i] = {t.phaseRate, t.q, 0.0f, 0.0f};
+    }
+    u.count = {w.enabled ? count : 0, 0, 0, 0};
+    u.deepColor = glm::vec4(w.deepColor, w.fresnelF0);
+    u.shallowColor = glm::vec4(w.shallowColor, w.sunShininess);
+    return u;
+}
+
 } // namespace
 
 bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture) {
@@ -256,6 +271,8 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     const ShadowPass::LightFit light = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
     const gpu::FrameUniforms uniforms = makeUniforms(view, settings, light, shadowRes, shadowsOn);
     std::memcpy(mFrameResources->uniforms(frame->index), &uniforms, sizeof(uniforms));
+    const gpu::WaterUniforms water = makeWaterUniforms(settings.water);
+    std::memcpy(mFrameResources->waterUniforms(frame->index), &water, sizeof(water));
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame->index);
     VkCommandBuffer cmd = frame->cmd;
 
@@ -287,7 +304,8 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         transitionImage(cmd, frame->target.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
-    mFrames->end(*frame, readback.pending());
+    mFrames->end(*frame, readback.pending() || capture.vertexPositions > 0);
+    if (capture.vertexPositions) mCapturedPositions = mFrameResources->capturedPositions(capture.vertexPositions);
     if (capture.display) mCapturedDisplay = readback.display();
     if (capture.hdr) mCapturedHdr = readback.hdr();
     mFramesRendered++;

@@ -60,9 +60,10 @@ MaterialHandle HeadlessRenderTest::material(glm::vec3 albedo, float specular, fl
     return m.ok() ? *m : MaterialHandle{};
 }
 
-SceneView HeadlessRenderTest::renderOnce(Entity camera, const RenderSettings& settings, CaptureRequest capture) {
-    mScene.updateTransforms(0.0, 1.0 / 60.0);
-    SceneView view = extractSceneView(mScene, camera, float(mWidth) / float(mHeight), *mRender, 0.0);
+SceneView HeadlessRenderTest::renderOnce(Entity camera, const RenderSettings& settings, CaptureRequest capture,
+                                         double time) {
+    mScene.updateTransforms(time, 1.0 / 60.0);
+    SceneView view = extractSceneView(mScene, camera, float(mWidth) / float(mHeight), *mRender, time);
     EXPECT_TRUE(mRender->renderFrame(view, settings, capture));
     return view;
 }

@@ -27,7 +27,7 @@ protected:
     Entity addObject(MeshHandle mesh, MaterialHandle material, glm::vec3 position, glm::vec3 scale = glm::vec3(1.0f));
     MaterialHandle material(glm::vec3 albedo, float specular, float shininess);
     // Updates transforms, extracts the view and renders one frame with the given captures.
-    SceneView renderOnce(Entity camera, const RenderSettings& settings, CaptureRequest capture);
+    SceneView renderOnce(Entity camera, const RenderSettings& settings, CaptureRequest capture, double time = 0.0);
 
     static std::string outDir(); // PENUMBRA_TEST_OUT or /tmp
 

@@ -62,6 +62,7 @@ struct CaptureRequest {
     bool display = false; // the tone-mapped image as shown, sRGB
     bool hdr = false;     // the linear HDR scene target
     bool includeUi = false;
+    uint32_t vertexPositions = 0; // read back this many positions written by water_capture.vert
 };
 
 // All Vulkan lives behind this class: device, frames in flight, resources and the fixed pass
@@ -99,6 +100,7 @@ public:
     bool renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture = {});
     const Image8& capturedDisplay() const { return mCapturedDisplay; }
     const ImageF& capturedHdr() const { return mCapturedHdr; }
+    const std::vector<glm::vec4>& capturedPositions() const { return mCapturedPositions; }
 
     // Recompiles edited shaders and rebuilds the pipelines that use them.
     void reloadChangedShaders();
@@ -136,6 +138,7 @@ private:
     std::unique_ptr<ImGuiOverlay> mOverlay;
     Image8 mCapturedDisplay;
     ImageF mCapturedHdr;
+    std::vector<glm::vec4> mCapturedPositions;
     uint64_t mFramesRendered = 0;
     uint64_t mDrawCalls = 0;
     uint64_t mShadowRenders = 0;

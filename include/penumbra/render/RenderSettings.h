@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "penumbra/core/Gerstner.h"
+
 #include <glm/glm.hpp>
 
 #include <cmath>
@@ -57,6 +59,7 @@ struct RenderSettings {
     ShadowSettings shadow;
     PostSettings post;
     SkySettings sky;
+    WaterSettings water;
     int debugView = static_cast<int>(DebugView::None);
     bool vsync = true;
 };

@@ -178,16 +178,28 @@ void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkI
     vkUpdateDescriptorSets(device.device(), 1, &w, 0, nullptr);
 }
 
-void writeUniformBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
-                        VkDeviceSize size) {
+namespace {
+void writeBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer, VkDeviceSize size,
+                 VkDescriptorType type) {
     VkDescriptorBufferInfo info{buffer, 0, size};
     VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                            .dstSet = set,
                            .dstBinding = binding,
                            .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                           .descriptorType = type,
                            .pBufferInfo = &info};
     vkUpdateDescriptorSets(device.device(), 1, &w, 0, nullptr);
+}
+} // namespace
+
+void writeUniformBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
+                        VkDeviceSize size) {
+    writeBuffer(device, set, binding, buffer, size, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
+}
+
+void writeStorageBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
+                        VkDeviceSize size) {
+    writeBuffer(device, set, binding, buffer, size, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
 }
 
 VkSampler createSampler(VulkanDevice& device, const SamplerDesc& d, const std::string& name) {

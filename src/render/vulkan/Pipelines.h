@@ -54,6 +54,8 @@ VkDescriptorSet allocateSet(VulkanDevice& device, VkDescriptorPool pool, VkDescr
                             const std::string& name);
 void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler,
                 VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+void writeStorageBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
+                        VkDeviceSize size);
 void writeUniformBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
                         VkDeviceSize size);
 

@@ -242,6 +242,7 @@ void VulkanDevice::createLogicalDevice() {
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
     features.features.fillModeNonSolid = supported.fillModeNonSolid;
     features.features.depthClamp = supported.depthClamp;
+    features.features.vertexPipelineStoresAndAtomics = supported.vertexPipelineStoresAndAtomics;
     std::vector<const char*> exts;
     if (mSurface) exts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     VkDeviceCreateInfo ci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
