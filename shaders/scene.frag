@@ -3,6 +3,9 @@
 #include "common.glsl"
 #include "lighting.glsl"
 
+layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
+layout(constant_id = 3) const bool kTextured = false;
+
 layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
 layout(push_constant) uniform Push { DrawPush draw; };
 
@@ -13,7 +16,7 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     vec3 albedo = draw.baseColor.rgb;
-    if (draw.material.z > 0.5) albedo *= texture(albedoTexture, inUv).rgb;
+    if (kTextured) albedo *= texture(albedoTexture, inUv).rgb;
     vec3 n = normalize(inNormal);
     if (!gl_FrontFacing) n = -n;
     float shadow = shadowFactor(inWorldPos, n);
@@ -21,7 +24,7 @@ void main() {
                             draw.material.x, draw.material.y, shadow);
     color += albedo * draw.material.w;
 
-    int view = frame.debug.x;
+    const int view = kDebugView;
     if (view == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
     else if (view == PENUMBRA_DEBUG_ALBEDO) color = albedo;
     else if (view == PENUMBRA_DEBUG_DEPTH) color = vec3(pow(gl_FragCoord.z, 64.0));

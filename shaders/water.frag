@@ -4,6 +4,7 @@
 #include "gerstner.glsl"
 #include "lighting.glsl"
 
+layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
 layout(push_constant) uniform Push { DrawPush draw; };
 
 layout(location = 0) in vec3 inWorldPos;
@@ -33,6 +34,6 @@ void main() {
     float spec = pow(max(dot(n, h), 0.0), water.shallowColor.w) * (water.shallowColor.w + 8.0) / 25.0;
     vec3 color = mix(lit, reflected, fresnel) + shadow * sun * spec * fresnel;
 
-    if (frame.debug.x == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
+    if (kDebugView == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
     outColor = vec4(color, 1.0);
 }

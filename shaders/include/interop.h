@@ -37,7 +37,7 @@ struct FrameUniforms {
     vec4 sunDirection;    // xyz unit vector toward the sun, w = sun intensity
     vec4 sunColor;        // rgb linear colour, w unused
     vec4 ambientColor;    // rgb ambient radiance (already scaled by its intensity), w unused
-    vec4 shadowParams;    // x = enabled, y = PCF radius in texels (0 = hard), z = 1/resolution, w = normal offset (world)
+    vec4 shadowParams;    // x = enabled, y = PCF radius (both also compiled in as constants), z = 1/resolution, w = normal offset (world)
     vec4 shadowBias;      // x = constant bias, y = slope-scaled bias (both light-space depth), z = max slope factor
     vec4 skyParams;       // x = cos(sun disc angular radius), y = disc radiance scale, z = glow strength, w = glow exponent
     vec4 skyHorizon;      // rgb horizon colour scale, w unused

@@ -2,13 +2,17 @@
 #ifndef PENUMBRA_LIGHTING_GLSL
 #define PENUMBRA_LIGHTING_GLSL
 
+// Scene-pass options compiled in per pipeline variant (SceneConstants in ResourceManager.h).
+layout(constant_id = 1) const int kPcfRadius = 1;
+layout(constant_id = 2) const bool kShadows = true;
+
 // Fraction of the sun reaching a surface point: 1 lit, 0 shadowed. Percentage-closer filtering
 // over a (2r+1)^2 texel footprint with hardware depth comparison.
 // The receiver is biased here rather than with rasterizer depth bias, whose slope term differs
 // between drivers (lavapipe's is orders of magnitude larger): constant + slope-scaled by
 // tan(angle to the sun), both in units of one texel's depth footprint.
 float shadowFactor(vec3 worldPos, vec3 n) {
-    if (frame.shadowParams.x < 0.5) return 1.0;
+    if (!kShadows) return 1.0;
     // Faces turned away from the sun get no direct light whatever the map says.
     if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
     float ndl = clamp(dot(n, frame.sunDirection.xyz), 0.02, 1.0);
@@ -20,7 +24,7 @@ float shadowFactor(vec3 worldPos, vec3 n) {
     p.z -= bias;
     vec2 uv = p.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
-    int r = int(frame.shadowParams.y);
+    const int r = kPcfRadius;
     if (r == 0) return texture(shadowMap, vec3(uv, p.z));
     // Box PCF over the (2r+1)^2 texels around the one containing uv, four comparisons per
     // textureGather: (r+1)^2 gathers instead of (2r+1)^2 samples (depth formats are not

@@ -16,6 +16,8 @@ std::string PipelineKey::id() const {
       << depthWrite << '|' << int(depthCompare) << '|' << depthBias << alphaBlend << '|' << int(depthFormat) << '|'
       << reinterpret_cast<uintptr_t>(layout);
     for (VkFormat f : colorFormats) s << ',' << int(f);
+    s << "|spec";
+    for (uint32_t v : specialization) s << ',' << v;
     return s.str();
 }
 
@@ -48,6 +50,7 @@ Result<VkPipeline> PipelineCache::build(const PipelineKey& key) {
                            .alphaBlend = key.alphaBlend,
                            .colorFormats = key.colorFormats,
                            .depthFormat = key.depthFormat,
+                           .specialization = key.specialization,
                            .name = key.name};
     return createGraphicsPipeline(mDevice, d);
 }

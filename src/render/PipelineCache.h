@@ -26,6 +26,7 @@ struct PipelineKey {
     std::vector<VkFormat> colorFormats;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     VkPipelineLayout layout = VK_NULL_HANDLE;
+    std::vector<uint32_t> specialization; // constant_id i = specialization[i]
     std::string name;
     std::string id() const; // identity of the pipeline state (name excluded)
 };

@@ -285,7 +285,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
     }
     mFrames->beginPass(*frame, uint32_t(PassId::Scene));
-    mScenePass->record(cmd, view, settings, *mManager, frameSet, mDrawCalls);
+    mScenePass->record(cmd, view, settings, shadowsOn, *mManager, frameSet, mDrawCalls);
     mFrames->endPass(*frame, uint32_t(PassId::Scene));
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
     mPostPass->record(cmd, frame->target, settings.post);

@@ -25,6 +25,11 @@ VkCullModeFlags toVk(CullMode c) {
     return VK_CULL_MODE_BACK_BIT;
 }
 
+PipelineKey specialized(PipelineKey key, const SceneConstants& c, const MaterialDesc& d) {
+    key.specialization = {c.debugView, c.pcfRadius, c.shadows, d.albedoTexture ? 1u : 0u};
+    return key;
+}
+
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 } // namespace
@@ -241,15 +246,29 @@ Result<MaterialHandle> ResourceManager::createMaterial(const MaterialDesc& desc)
                     .depthFormat = mDepthFormat,
                     .layout = mSceneLayout,
                     .name = "pipeline.material." + desc.vertexShader + "+" + desc.fragmentShader};
-    auto pipeline = mPipelines.acquire(key);
-    if (!pipeline) return Error{"material '" + desc.name + "': " + pipeline.error().message};
     GpuMaterial m;
     m.desc = desc;
-    m.pipeline = *pipeline;
+    m.key = key;
+    // Build the default variant now, so a shader error is reported when the material is created.
+    const SceneConstants defaults;
+    auto pipeline = mPipelines.acquire(specialized(key, defaults, desc));
+    if (!pipeline) return Error{"material '" + desc.name + "': " + pipeline.error().message};
+    m.variants.push_back({defaults, *pipeline});
     m.pool = createDescriptorPool(mDevice, kMaterialBindings, 1, "material." + desc.name + ".pool");
     m.set = allocateSet(mDevice, m.pool, mMaterialLayout, "material." + desc.name + ".set");
     writeImage(mDevice, m.set, 0, albedo ? albedo->image.view : mWhite.view, mSampler);
     return mMaterials.create(std::move(m));
+}
+
+Result<uint32_t> ResourceManager::pipelineFor(MaterialHandle h, const SceneConstants& constants) {
+    GpuMaterial* m = mMaterials.get(h);
+    if (!m) return Error{"stale material handle"};
+    for (const auto& [c, id] : m->variants)
+        if (c == constants) return id;
+    auto id = mPipelines.acquire(specialized(m->key, constants, m->desc));
+    if (!id) return id.error();
+    m->variants.push_back({constants, *id});
+    return *id;
 }
 
 void ResourceManager::destroy(MaterialHandle h) {

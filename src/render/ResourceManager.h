@@ -6,7 +6,11 @@
 #include "penumbra/core/Result.h"
 #include "penumbra/render/Material.h"
 #include "penumbra/render/ResourceTypes.h"
+#include "render/PipelineCache.h"
 #include "render/vulkan/GpuResources.h"
+
+#include <array>
+#include <vector>
 
 #include <string>
 
@@ -27,9 +31,20 @@ struct GpuTexture {
     GpuImage image;
 };
 
+// Frame-level specialization constants of scene-pass shaders (constant_id 0..2); constant 3 is
+// the material's own "textured" flag. Compiling them in removes per-pixel branches, which
+// software rasterizers such as lavapipe execute on both sides.
+struct SceneConstants {
+    uint32_t debugView = 0;
+    uint32_t pcfRadius = 1;
+    uint32_t shadows = 1;
+    bool operator==(const SceneConstants&) const = default;
+};
+
 struct GpuMaterial {
     MaterialDesc desc;
-    uint32_t pipeline = 0;
+    PipelineKey key; // without specialization
+    std::vector<std::pair<SceneConstants, uint32_t>> variants;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;
 };
@@ -63,6 +78,9 @@ public:
     Result<MaterialHandle> createMaterial(const MaterialDesc& desc);
     void destroy(MaterialHandle h);
     const GpuMaterial* material(MaterialHandle h) const { return mMaterials.get(h); }
+    // The material's pipeline for these constants, built on first use (a failure keeps drawing
+    // nothing for it and is logged once).
+    Result<uint32_t> pipelineFor(MaterialHandle h, const SceneConstants& constants);
 
     size_t liveCount() const {
         return mMeshes.size() + mTextures.size() + mMaterials.size() + mBuffers.size() + mSamplers.size();

@@ -8,6 +8,7 @@
 
 #include "interop.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace penumbra {
@@ -30,7 +31,13 @@ PostPass::~PostPass() {
 void PostPass::setInput(const GpuImage& hdr) { writeImage(mDevice, mSet, 0, hdr.view, mSampler); }
 
 void PostPass::record(VkCommandBuffer cmd, const FrameTarget& target, const PostSettings& settings) {
-    if (target.format != mPipelineFormat) {
+    const bool grading = settings.hueShiftDeg != 0.0f || settings.saturation != 1.0f || settings.value != 1.0f;
+    const std::vector<uint32_t> spec{uint32_t(std::clamp(settings.toneMapper, 0, 4)), grading ? 1u : 0u,
+                                     settings.nanView ? 1u : 0u};
+    std::string variant = std::to_string(int(target.format));
+    for (uint32_t v : spec) variant += "," + std::to_string(v);
+    auto found = std::find_if(mVariants.begin(), mVariants.end(), [&](const auto& e) { return e.first == variant; });
+    if (found == mVariants.end()) {
         PipelineKey key{.vertexShader = "fullscreen.vert",
                         .fragmentShader = "post.frag",
                         .vertexInput = VertexInput::None,
@@ -39,11 +46,11 @@ void PostPass::record(VkCommandBuffer cmd, const FrameTarget& target, const Post
                         .depthWrite = false,
                         .colorFormats = {target.format},
                         .layout = mFrame.postLayout(),
+                        .specialization = spec,
                         .name = "pipeline.post"};
         auto p = mPipelines.acquire(key);
         if (!p) vkCheckFailed(VK_ERROR_INITIALIZATION_FAILED, p.error().message.c_str(), __FILE__, __LINE__);
-        mPipeline = *p;
-        mPipelineFormat = target.format;
+        found = mVariants.insert(mVariants.end(), {variant, *p});
     }
     transitionImage(cmd, target.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
@@ -63,12 +70,11 @@ void PostPass::record(VkCommandBuffer cmd, const FrameTarget& target, const Post
     VkRect2D scissor{{0, 0}, target.extent};
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mPipeline));
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(found->second));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mFrame.postLayout(), 0, 1, &mSet, 0, nullptr);
     gpu::PostPush push{};
     push.params = {std::exp2(settings.exposureEv), float(settings.toneMapper), settings.whitePoint,
                    settings.nanView ? 1.0f : 0.0f};
-    const bool grading = settings.hueShiftDeg != 0.0f || settings.saturation != 1.0f || settings.value != 1.0f;
     push.grading = {settings.hueShiftDeg / 360.0f, settings.saturation, settings.value, grading ? 1.0f : 0.0f};
     vkCmdPushConstants(cmd, mFrame.postLayout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
     vkCmdDraw(cmd, 3, 1, 0, 0);

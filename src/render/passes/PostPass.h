@@ -4,6 +4,10 @@
 #include "render/vulkan/FrameLoop.h"
 #include "render/vulkan/GpuResources.h"
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace penumbra {
 
 class FrameResources;
@@ -30,8 +34,8 @@ private:
     VkDescriptorPool mPool = VK_NULL_HANDLE;
     VkDescriptorSet mSet = VK_NULL_HANDLE;
     VkSampler mSampler = VK_NULL_HANDLE;
-    VkFormat mPipelineFormat = VK_FORMAT_UNDEFINED;
-    uint32_t mPipeline = 0;
+    // Pipelines by target format and compiled-in options (tone mapper, grading, NaN view).
+    std::vector<std::pair<std::string, uint32_t>> mVariants;
 };
 
 } // namespace penumbra

@@ -8,6 +8,8 @@
 
 #include "interop.h"
 
+#include <algorithm>
+
 namespace penumbra {
 
 ScenePass::ScenePass(VulkanDevice& device, GpuResources& resources, PipelineCache& pipelines, FrameResources& frame,
@@ -54,8 +56,11 @@ void ScenePass::resize(VkExtent2D extent) {
     createTargets(extent);
 }
 
-void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings,
-                       const ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls) {
+void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings, bool shadowsOn,
+                       ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls) {
+    const SceneConstants constants{.debugView = uint32_t(std::clamp(settings.debugView, 0, 5)),
+                                   .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 3)),
+                                   .shadows = shadowsOn ? 1u : 0u};
     transitionImage(cmd, mHdr, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
@@ -97,7 +102,9 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
         if (!mesh || !material) continue;
         // A material whose texture was destroyed would sample a dead image: skip it.
         if (material->desc.albedoTexture && !resources.texture(material->desc.albedoTexture)) continue;
-        VkPipeline pipeline = mPipelines.get(material->pipeline);
+        auto variant = resources.pipelineFor(d.material, constants);
+        if (!variant) continue;
+        VkPipeline pipeline = mPipelines.get(*variant);
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

@@ -27,8 +27,8 @@ public:
     VkExtent2D extent() const { return mHdr.desc.extent; }
     // Recreates the targets; no frame may be in flight.
     void resize(VkExtent2D extent);
-    void record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings,
-                const ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls);
+    void record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings, bool shadowsOn,
+                ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls);
     const GpuImage& hdr() const { return mHdr; }
 
 private:

@@ -20,19 +20,28 @@ VkShaderModule createShaderModule(VulkanDevice& device, const std::vector<uint32
 }
 
 VkPipeline createGraphicsPipeline(VulkanDevice& device, const GraphicsPipelineDesc& d) {
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < d.specialization.size(); ++i) entries.push_back({i, i * 4u, 4u});
+    const VkSpecializationInfo spec{.mapEntryCount = static_cast<uint32_t>(entries.size()),
+                                    .pMapEntries = entries.data(),
+                                    .dataSize = d.specialization.size() * 4,
+                                    .pData = d.specialization.data()};
+    const VkSpecializationInfo* specPtr = entries.empty() ? nullptr : &spec;
     std::vector<VkPipelineShaderStageCreateInfo> stages;
     VkShaderModule vert = createShaderModule(device, *d.vertexSpirv, d.name + ".vert");
     stages.push_back({.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                       .stage = VK_SHADER_STAGE_VERTEX_BIT,
                       .module = vert,
-                      .pName = "main"});
+                      .pName = "main",
+                      .pSpecializationInfo = specPtr});
     VkShaderModule frag = VK_NULL_HANDLE;
     if (d.fragmentSpirv) {
         frag = createShaderModule(device, *d.fragmentSpirv, d.name + ".frag");
         stages.push_back({.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                           .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
                           .module = frag,
-                          .pName = "main"});
+                          .pName = "main",
+                          .pSpecializationInfo = specPtr});
     }
 
     VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};

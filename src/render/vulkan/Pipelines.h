@@ -27,6 +27,8 @@ struct GraphicsPipelineDesc {
     bool alphaBlend = false;
     std::vector<VkFormat> colorFormats;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    // Values of specialization constants 0..n-1 (32-bit each), for every stage.
+    std::vector<uint32_t> specialization;
     std::string name;
 };
 

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace penumbra {
+
+// The scene file format version this build writes and the newest it reads.
+inline constexpr int kSceneFormatVersion = 1;
+
+enum class PrimitiveKind : uint8_t { Cube, Sphere, Plane, Quad, Heightmap };
+
+// One term of a "waves" height function:
+// amplitude * sin(sinFrequency.x * u + sinFrequency.y * v) * cos(cosFrequency.x * u + cosFrequency.y * v),
+// with u, v in [0,1] across the grid (radians per unit of u and v).
+struct HeightWave {
+    float amplitude = 1.0f;
+    glm::vec2 sinFrequency{0.0f};
+    glm::vec2 cosFrequency{0.0f};
+    bool operator==(const HeightWave&) const = default;
+};
+
+// "flat" (height 0) or "waves" (the sum of `waves`).
+struct HeightFunctionDescription {
+    std::string name = "flat";
+    std::vector<HeightWave> waves;
+    bool operator==(const HeightFunctionDescription&) const = default;
+};
+
+// A procedural mesh (see hierarchy/Primitives.h). Only the fields of `kind` are used:
+// Cube: size. Sphere: radius, segments, rings. Plane: sizeX, sizeZ, subdivisions.
+// Quad: sizeX, sizeY. Heightmap: cellsX, cellsZ, sizeX, sizeZ, heightScale * height(u, v).
+struct PrimitiveDescription {
+    PrimitiveKind kind = PrimitiveKind::Cube;
+    float size = 1.0f;
+    float radius = 0.5f;
+    uint32_t segments = 32;
+    uint32_t rings = 16;
+    float sizeX = 1.0f;
+    float sizeY = 1.0f;
+    float sizeZ = 1.0f;
+    uint32_t subdivisions = 1;
+    uint32_t cellsX = 64;
+    uint32_t cellsZ = 64;
+    float heightScale = 1.0f;
+    HeightFunctionDescription height;
+    bool operator==(const PrimitiveDescription&) const = default;
+};
+
+enum class MaterialCull : uint8_t { Back, None, Front };
+enum class MaterialBlend : uint8_t { Opaque, Alpha };
+
+struct MaterialDescription {
+    std::string name = "material";
+    glm::vec3 baseColor{0.8f}; // linear
+    float opacity = 1.0f;
+    float specular = 0.5f;
+    float shininess = 32.0f;
+    float emissive = 0.0f;
+    std::string albedoTexture; // relative to the scene file's folder (or absolute); empty: none
+    MaterialCull cull = MaterialCull::Back;
+    MaterialBlend blend = MaterialBlend::Opaque;
+    bool operator==(const MaterialDescription&) const = default;
+};
+
+struct EntityDescription {
+    std::string name;
+    int parent = -1; // index into SceneDescription::entities, smaller than this entity's; -1: root
+    glm::vec3 position{0.0f};
+    // When rotationDegrees is set it is the rotation (and what is written back); otherwise
+    // `rotation` (w, x, y, z; need not be normalised) is.
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    std::optional<glm::vec3> rotationDegrees; // Euler XYZ: about X first, then Y, then Z (fixed axes)
+    glm::vec3 scale{1.0f};
+    std::optional<PrimitiveDescription> primitive;
+    std::string model; // glTF path relative to the scene file; carried, not loaded here
+    int material = -1; // index into SceneDescription::materials; -1: a default material
+    bool castShadows = true;
+    bool operator==(const EntityDescription&) const = default;
+};
+
+// The orbit camera's start.
+struct CameraDescription {
+    glm::vec3 focus{0.0f};
+    float distance = 10.0f;
+    float yawDeg = 40.0f;
+    float pitchDeg = -25.0f;
+    bool operator==(const CameraDescription&) const = default;
+};
+
+// What a scene file says, before anything is created from it.
+struct SceneDescription {
+    int version = kSceneFormatVersion; // as read; serializeScene always writes kSceneFormatVersion
+    std::string name;
+    // Parameter key -> value text in ParameterRegistry::set() form, in file order.
+    std::vector<std::pair<std::string, std::string>> settings;
+    CameraDescription camera;
+    std::vector<MaterialDescription> materials;
+    std::vector<EntityDescription> entities;
+    // Filled by parsing (unknown keys and the like); never written.
+    std::vector<std::string> warnings;
+};
+
+// The entity's rotation as a unit quaternion (identity when `rotation` has no length).
+inline glm::quat entityRotation(const EntityDescription& e) {
+    if (e.rotationDegrees) return glm::quat(glm::radians(*e.rotationDegrees));
+    const float length = glm::length(e.rotation);
+    return length > 0.0f ? e.rotation / length : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+}
+
+} // namespace penumbra
