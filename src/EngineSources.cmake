@@ -30,3 +30,13 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/SceneExtraction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SettingsBinding.cpp
 )
+list(APPEND PENUMBRA_ENGINE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/bench/BenchContext.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/BenchReport.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/BenchRunner.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/Experiments.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/AnalyticScene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/GerstnerExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowBiasExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
+)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/App.h"
 #include "app/DemoScenes.h"
+#include "bench/BenchRunner.h"
 
 #include <cstdio>
 
@@ -28,6 +29,23 @@ int main(int argc, char** argv) {
         }
         for (const auto& d : *devices) std::printf("%s\n", d.c_str());
         return kExitSuccess;
+    }
+    if (!options->bench.empty()) {
+        Log log;
+        log.setEchoLevel(LogLevel::Warning);
+        BenchOptions bench{.experiment = options->bench,
+                           .outDir = options->out,
+                           .width = options->width,
+                           .height = options->height,
+                           .device = options->device,
+                           .quick = options->quick,
+                           .validation = options->validation,
+                           .saveProfile = options->saveProfile};
+        if (bench.quick) {
+            bench.warmupFrames = 2;
+            bench.measuredFrames = 5;
+        }
+        return runBench(bench, log);
     }
     App app(std::move(*options));
     return app.run();

@@ -5,6 +5,8 @@
 #define PENUMBRA_INTEROP_H
 
 #ifdef __cplusplus
+#include "penumbra/core/Gerstner.h"
+
 #include <glm/glm.hpp>
 namespace penumbra::gpu {
 using vec4 = glm::vec4;
@@ -44,7 +46,7 @@ struct FrameUniforms {
     ivec4 debug;          // x = debug view
 };
 
-#define PENUMBRA_MAX_WAVES 8
+#define PENUMBRA_MAX_WAVES 64
 
 struct WaterUniforms {
     vec4 waves[PENUMBRA_MAX_WAVES]; // xy = direction, z = amplitude, w = wavenumber (2 pi / wavelength)
@@ -69,7 +71,8 @@ struct PostPush {
 } // namespace penumbra::gpu
 static_assert(sizeof(penumbra::gpu::FrameUniforms) == 5 * 64 + 8 * 16 + 16);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
-static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 8 * 16 + 3 * 16);
+static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);
+static_assert(PENUMBRA_MAX_WAVES == penumbra::kMaxGerstnerWaves);
 static_assert(sizeof(penumbra::gpu::PostPush) == 32);
 #endif
 

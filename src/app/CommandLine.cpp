@@ -29,6 +29,10 @@ enum class Flag {
     Set,
     ListScenes,
     ListDevices,
+    Bench,
+    Out,
+    Quick,
+    SaveProfile,
     Help,
 };
 
@@ -54,6 +58,10 @@ constexpr std::array kFlags = {
     FlagInfo{Flag::Set, "--set", "KEY=VALUE", false, "set a parameter, e.g. shadow.resolution=2048 (repeatable)"},
     FlagInfo{Flag::ListScenes, "--list-scenes", "", false, "print the built-in scene names and exit"},
     FlagInfo{Flag::ListDevices, "--list-devices", "", false, "print the available GPUs and exit"},
+    FlagInfo{Flag::Bench, "--bench", "EXPERIMENT", true, "run a speed-against-accuracy sweep (--bench list names them)"},
+    FlagInfo{Flag::Out, "--out", "DIR", true, "folder for --bench results: EXPERIMENT.csv and EXPERIMENT.png"},
+    FlagInfo{Flag::Quick, "--quick", "", false, "--bench: a small subset of the sweep (seconds, for smoke tests)"},
+    FlagInfo{Flag::SaveProfile, "--save-profile", "", false, "--bench: store the results in this device's profile"},
     FlagInfo{Flag::Help, "--help", "", false, "print this help and exit (also -h)"},
 };
 
@@ -220,6 +228,10 @@ Status apply(const FlagInfo& info, std::string_view value, CommandLineOptions& o
     case Flag::Set: return parseSet(info, value, options);
     case Flag::ListScenes: options.listScenes = true; break;
     case Flag::ListDevices: options.listDevices = true; break;
+    case Flag::Bench: options.bench = std::string(value); break;
+    case Flag::Out: options.out = std::string(value); break;
+    case Flag::Quick: options.quick = true; break;
+    case Flag::SaveProfile: options.saveProfile = true; break;
     case Flag::Help: options.help = true; break;
     }
     return Status::success();

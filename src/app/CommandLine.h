@@ -33,6 +33,10 @@ struct CommandLineOptions {
     // In command-line order; keys are non-empty, values unchecked (the registry validates them).
     std::vector<std::pair<std::string, std::string>> sets;
     bool listScenes = false, listDevices = false, help = false;
+    std::string bench; // experiment name, "list" or "all"; empty: no bench
+    std::string out = "out/bench";
+    bool quick = false;
+    bool saveProfile = false;
 };
 
 // argv[0] is the program. Accepts "--flag value" and "--flag=value"; "-h" means --help.

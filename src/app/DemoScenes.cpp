@@ -116,6 +116,7 @@ Status buildWater(SceneBuilder& b, LoadedScene& out, RenderContext& render) {
     water.vertexShader = "water.vert";
     water.fragmentShader = "water.frag";
     water.cull = CullMode::None;
+    water.vertexLayout = VertexLayout::PositionOnly;
     auto waterMaterial = render.createMaterial(water);
     if (!waterMaterial) return waterMaterial.error();
     out.materials.push_back(*waterMaterial);

@@ -44,7 +44,7 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addColor("water.shallowColor", &s.water.shallowColor, "body colour looking straight down");
     r.addFloat("water.fresnelF0", &s.water.fresnelF0, 0.0f, 1.0f, "reflectance at normal incidence");
     r.addFloat("water.sunShininess", &s.water.sunShininess, 1.0f, 4096.0f, "sun glint exponent");
-    for (int i = 0; i < kMaxGerstnerWaves; ++i) {
+    for (int i = 0; i < kTunedGerstnerWaves; ++i) {
         GerstnerWave& w = s.water.waves[size_t(i)];
         const std::string k = "water.wave" + std::to_string(i) + ".";
         r.addFloat(k + "amplitude", &w.amplitude, 0.0f, 10.0f, "wave amplitude in metres");

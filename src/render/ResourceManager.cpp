@@ -236,7 +236,7 @@ Result<MaterialHandle> ResourceManager::createMaterial(const MaterialDesc& desc)
     }
     PipelineKey key{.vertexShader = desc.vertexShader,
                     .fragmentShader = desc.fragmentShader,
-                    .vertexInput = VertexInput::Full,
+                    .vertexInput = desc.vertexLayout == VertexLayout::Full ? VertexInput::Full : VertexInput::PositionOnly,
                     .cullMode = toVk(desc.cull),
                     .depthTest = desc.depthTest,
                     .depthWrite = desc.depthWrite,

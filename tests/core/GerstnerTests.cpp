@@ -18,13 +18,15 @@ WaterSettings oneWave(float amplitude, float wavelength, float q) {
 }
 
 TEST(Gerstner, SingleWaveMatchesTheClosedForm) {
+    // Q k A = 0.7: the wave's steepness share with a global steepness of 1 and one wave.
     const WaterSettings w = oneWave(0.5f, 8.0f, 0.7f);
     const float k = 2.0f * float(M_PI) / 8.0f;
+    const float q = 0.7f / (k * 0.5f);
     for (float x : {-3.0f, 0.0f, 1.7f})
         for (float t : {0.0f, 0.9f}) {
             const float th = k * x + 2.0f * k * t;
             const glm::vec3 p = gerstnerPosition(w, {x, 2.0f}, t);
-            EXPECT_NEAR(p.x, x + 0.7f * 0.5f * std::cos(th), 1e-5f);
+            EXPECT_NEAR(p.x, x + q * 0.5f * std::cos(th), 1e-5f);
             EXPECT_NEAR(p.y, 0.5f * std::sin(th), 1e-5f);
             EXPECT_NEAR(p.z, 2.0f, 1e-6f);
         }
@@ -60,7 +62,7 @@ double foldedFraction(const WaterSettings& w) {
 
 TEST(Gerstner, TheClampKeepsTheSurfaceFromFoldingAtAnySteepness) {
     WaterSettings w;
-    for (float s : {1.0f, 1.5f, 2.0f}) {
+    for (float s : {1.0f, 1.5f, 3.0f}) {
         w.steepness = s;
         w.clampSteepness = true;
         int n = 0;
@@ -71,8 +73,7 @@ TEST(Gerstner, TheClampKeepsTheSurfaceFromFoldingAtAnySteepness) {
         EXPECT_EQ(foldedFraction(w), 0.0) << "steepness " << s;
     }
     // One wave with Q k A = 1.5 loops without the clamp (so this test can fail) and not with it.
-    const float k = 2.0f * float(M_PI) / 8.0f;
-    WaterSettings steep = oneWave(0.5f, 8.0f, 1.5f / (k * 0.5f));
+    WaterSettings steep = oneWave(0.5f, 8.0f, 1.5f);
     EXPECT_GT(foldedFraction(steep), 0.0);
     steep.clampSteepness = true;
     EXPECT_EQ(foldedFraction(steep), 0.0);

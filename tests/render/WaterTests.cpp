@@ -19,6 +19,7 @@ TEST_F(Water, VertexStagePositionsEqualTheCpuFormula) {
     d.vertexShader = "water_capture.vert";
     d.fragmentShader = "water.frag";
     d.cull = CullMode::None;
+    d.vertexLayout = VertexLayout::PositionOnly;
     auto material = mRender->createMaterial(d);
     ASSERT_TRUE(material.ok()) << material.error().message;
     Entity sea = addObject(*mesh, *material, {0, 0, 0});
@@ -49,6 +50,7 @@ TEST_F(Water, WaterSceneRendersAndMovesWithTime) {
     d.vertexShader = "water.vert";
     d.fragmentShader = "water.frag";
     d.cull = CullMode::None;
+    d.vertexLayout = VertexLayout::PositionOnly;
     auto material = mRender->createMaterial(d);
     ASSERT_TRUE(grid.ok() && material.ok());
     Entity sea = addObject(*grid, *material, {0, 0, 0});

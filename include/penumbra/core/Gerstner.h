@@ -6,31 +6,29 @@
 
 namespace penumbra {
 
-inline constexpr int kMaxGerstnerWaves = 8;
+inline constexpr int kMaxGerstnerWaves = 64;
+inline constexpr int kTunedGerstnerWaves = 8; // the hand-set defaults; the rest follow a spectrum
 
 struct GerstnerWave {
     float amplitude = 0.1f;    // metres
     float wavelength = 4.0f;   // metres
     float directionDeg = 0.0f; // travel direction in the XZ plane, 0 = +X, 90 = +Z
     float speed = 1.0f;        // phase speed, metres per second
-    float steepness = 0.5f;    // Q before the global scale and the clamp, 0..1 (can exceed for study)
+    float steepness = 1.0f;    // share of the global steepness, 0..1 (more for study)
 };
+
+// Eight hand-set waves, then shorter ones: wavelength x0.8 each, amplitude 3% of the
+// wavelength, directions spread by the golden angle, deep-water phase speed sqrt(g L / 2 pi).
+std::array<GerstnerWave, kMaxGerstnerWaves> defaultGerstnerWaves();
 
 struct WaterSettings {
     bool enabled = true;
     int waveCount = 4;
-    float steepness = 0.8f;      // global scale of every wave's Q
+    // Global steepness Q: each wave gets Q_i = Q * steepness_i / (w_i A_i N), so 1 is the looping
+    // limit when every wave's share is 1; above it the surface folds unless clamped.
+    float steepness = 0.6f;
     bool clampSteepness = true;  // keep sum(Q_i * w_i * A_i) <= 1 so the surface never loops
-    std::array<GerstnerWave, kMaxGerstnerWaves> waves{{
-        {0.30f, 9.0f, 20.0f, 3.2f, 0.6f},
-        {0.18f, 5.5f, 70.0f, 2.4f, 0.5f},
-        {0.10f, 3.1f, -30.0f, 1.9f, 0.5f},
-        {0.05f, 1.7f, 130.0f, 1.4f, 0.4f},
-        {0.04f, 1.1f, 200.0f, 1.1f, 0.4f},
-        {0.03f, 0.8f, 250.0f, 0.9f, 0.3f},
-        {0.02f, 0.6f, 310.0f, 0.8f, 0.3f},
-        {0.015f, 0.45f, 160.0f, 0.7f, 0.3f},
-    }};
+    std::array<GerstnerWave, kMaxGerstnerWaves> waves = defaultGerstnerWaves();
     glm::vec3 deepColor{0.01f, 0.05f, 0.08f};
     glm::vec3 shallowColor{0.05f, 0.2f, 0.22f};
     float fresnelF0 = 0.02f;   // water's normal-incidence reflectance

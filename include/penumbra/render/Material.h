@@ -12,6 +12,8 @@ namespace penumbra {
 enum class CullMode : uint8_t { None, Back, Front };
 enum class BlendMode : uint8_t { Opaque, Alpha };
 enum class PassKind : uint8_t { Scene };
+// Which vertex attributes the material's vertex shader reads.
+enum class VertexLayout : uint8_t { Full, PositionOnly };
 
 // A material is a pipeline (shaders + fixed-function description; shared by every material with
 // the same description) plus its parameters.
@@ -19,6 +21,7 @@ struct MaterialDesc {
     std::string name = "material";
     std::string vertexShader = "scene.vert";
     std::string fragmentShader = "scene.frag";
+    VertexLayout vertexLayout = VertexLayout::Full;
     CullMode cull = CullMode::Back;
     bool depthTest = true;
     bool depthWrite = true;

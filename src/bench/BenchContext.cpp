@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+#include "bench/BenchContext.h"
+
+#include "app/SceneExtraction.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+
+namespace penumbra {
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return -1.0;
+    std::sort(v.begin(), v.end());
+    const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
+    return v[i];
+}
+
+} // namespace
+
+BenchContext::BenchContext(Log& log, RenderContext& render, const BenchOptions& options)
+    : mLog(log), mRender(render), mOptions(options) {
+    bindSettings(mRegistry, mSettings, mCamera);
+}
+
+Status BenchContext::applyCase(const std::vector<std::pair<std::string, std::string>>& settings) {
+    mSettings = RenderSettings{};
+    mCamera = CameraSettings{};
+    mCase = settings;
+    for (const auto& [key, value] : settings) {
+        if (key.rfind("x.", 0) == 0) continue;
+        if (Status s = mRegistry.set(key, value); !s) return s;
+    }
+    return {};
+}
+
+std::string BenchContext::caseValue(const std::string& key, const std::string& fallback) const {
+    for (const auto& [k, v] : mCase)
+        if (k == key) return v;
+    return fallback;
+}
+
+float BenchContext::caseFloat(const std::string& key, float fallback) const {
+    const std::string v = caseValue(key);
+    float out = fallback;
+    if (!v.empty()) std::from_chars(v.data(), v.data() + v.size(), out);
+    return out;
+}
+
+SceneView BenchContext::view(Entity camera, double time) {
+    mScene.updateTransforms(time, 1.0 / 60.0);
+    return extractSceneView(mScene, camera, float(width()) / float(height()), mRender, time);
+}
+
+SceneView BenchContext::measure(Entity camera, BenchRow& row, const CaptureRequest& capture, double time) {
+    using Clock = std::chrono::steady_clock;
+    const SceneView v = view(camera, time);
+    std::array<std::vector<double>, 4> gpu;
+    std::vector<double> total, cpu;
+    // Timestamps arrive up to kFramesInFlight frames late: the warm-up absorbs that lag.
+    for (int i = 0; i < mOptions.warmupFrames; ++i) mRender.renderFrame(v, mSettings);
+    for (int i = 0; i < mOptions.measuredFrames; ++i) {
+        const auto t0 = Clock::now();
+        mRender.renderFrame(v, mSettings);
+        cpu.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        const RenderStats s = mRender.stats();
+        double sum = 0.0;
+        for (size_t p = 0; p < 4; ++p) {
+            if (s.gpuMs[p] >= 0.0) {
+                gpu[p].push_back(s.gpuMs[p]);
+                sum += s.gpuMs[p];
+            }
+        }
+        total.push_back(sum);
+    }
+    mRender.waitIdle();
+    for (size_t p = 0; p < 4; ++p) {
+        row.gpuMedianMs[p] = percentile(gpu[p], 0.5);
+        row.gpuP95Ms[p] = percentile(gpu[p], 0.95);
+    }
+    row.gpuTotalMedianMs = percentile(total, 0.5);
+    row.gpuTotalP95Ms = percentile(total, 0.95);
+    row.cpuMedianMs = percentile(cpu, 0.5);
+    row.cpuP95Ms = percentile(cpu, 0.95);
+    if (capture.display || capture.hdr || capture.vertexPositions) mRender.renderFrame(v, mSettings, capture);
+    return v;
+}
+
+} // namespace penumbra

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace penumbra {
+
+// One point of a sweep: the settings it ran with, its timings and its error metrics.
+struct BenchRow {
+    std::vector<std::pair<std::string, std::string>> settings; // parameter key -> value
+    std::array<double, 4> gpuMedianMs{};                        // per pass (shadow, scene, post, overlay); <0 = not run
+    std::array<double, 4> gpuP95Ms{};
+    double gpuTotalMedianMs = 0.0;
+    double gpuTotalP95Ms = 0.0;
+    double cpuMedianMs = 0.0;
+    double cpuP95Ms = 0.0;
+    std::vector<std::pair<std::string, double>> metrics; // name -> value (lower is better unless noted)
+    double metric(const std::string& name) const {
+        for (const auto& [n, v] : metrics)
+            if (n == name) return v;
+        return 0.0;
+    }
+};
+
+struct BenchOptions {
+    std::string experiment;
+    std::string outDir = "out/bench";
+    uint32_t width = 1280;
+    uint32_t height = 720;
+    std::string device;
+    bool quick = false;
+    bool validation = false;
+    bool saveProfile = false;
+    int warmupFrames = 5;
+    int measuredFrames = 30;
+};
+
+// What a chart plots: x = a timing column, y = a metric.
+struct ChartSpec {
+    std::string xLabel = "GPU ms per frame (median)";
+    std::string xMetric; // empty: x is the GPU frame time; else a metric
+
+    std::string yMetric;
+    std::string yLabel;
+    std::string title;
+    bool logY = false;
+};
+
+} // namespace penumbra

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "bench/BenchTypes.h"
+#include "penumbra/core/Result.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+class BenchContext;
+
+// A speed-against-accuracy sweep. setUp() builds its scene once; run() measures one case.
+class Experiment {
+public:
+    virtual ~Experiment() = default;
+    virtual std::string name() const = 0;
+    virtual std::string description() const = 0;
+    // Each case is a list of parameter settings (keys of the ParameterRegistry or the
+    // experiment's own "x.*" keys).
+    virtual std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const = 0;
+    virtual Status setUp(BenchContext& context) = 0;
+    virtual Status run(BenchContext& context, BenchRow& row) = 0;
+    // Releases what setUp() created.
+    virtual void tearDown(BenchContext& context) = 0;
+    virtual ChartSpec chart() const = 0;
+};
+
+std::vector<std::unique_ptr<Experiment>> makeExperiments();
+
+} // namespace penumbra

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+#include "bench/Experiment.h"
+
+namespace penumbra {
+
+std::unique_ptr<Experiment> makeGerstnerExperiment();
+std::unique_ptr<Experiment> makeShadowBiasExperiment();
+std::unique_ptr<Experiment> makeTonemapExperiment();
+
+std::vector<std::unique_ptr<Experiment>> makeExperiments() {
+    std::vector<std::unique_ptr<Experiment>> out;
+    out.push_back(makeShadowBiasExperiment());
+    out.push_back(makeGerstnerExperiment());
+    out.push_back(makeTonemapExperiment());
+    return out;
+}
+
+} // namespace penumbra
