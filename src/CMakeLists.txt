@@ -8,10 +8,23 @@ add_library(penumbra_core STATIC
   core/ParameterRegistry.cpp
   hierarchy/HierarchyContext.cpp
   hierarchy/Primitives.cpp
+  assets/GltfAccessors.cpp
+  assets/GltfContainer.cpp
+  assets/GltfFileAccess.cpp
+  assets/GltfImageDecoder.cpp
+  assets/GltfLoader.cpp
+  assets/GltfMaterialBuilder.cpp
+  assets/GltfMeshBuilder.cpp
+  assets/GltfSceneGraph.cpp
+  assets/GltfValidator.cpp
+  assets/MeshSanitizer.cpp
 )
 target_include_directories(penumbra_core PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(penumbra_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(penumbra_core PUBLIC glm::glm PRIVATE PkgConfig::STB penumbra_warnings)
+# Debian's prebuilt libtinygltf.so (stb image loading compiled in, replaced at run time by
+# src/assets); tiny_gltf.h includes <stb_image.h>, found through PkgConfig::STB's /usr/include/stb.
+find_package(TinyGLTF CONFIG REQUIRED)
+target_link_libraries(penumbra_core PUBLIC glm::glm PRIVATE PkgConfig::STB TinyGLTF::TinyGLTF penumbra_warnings)
 
 include(${CMAKE_CURRENT_LIST_DIR}/EngineSources.cmake)
 add_library(penumbra_engine STATIC ${PENUMBRA_ENGINE_SOURCES})
@@ -27,3 +40,8 @@ target_link_libraries(penumbra_engine
 add_executable(penumbra main.cpp)
 target_link_libraries(penumbra PRIVATE penumbra_engine penumbra_warnings)
 set_target_properties(penumbra PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# CPU reference renderer and image metrics: the ground truth GPU output is measured against.
+add_library(penumbra_reference STATIC reference/Bvh.cpp reference/ReferenceRenderer.cpp reference/ImageMetrics.cpp)
+target_include_directories(penumbra_reference PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(penumbra_reference PUBLIC penumbra_core Threads::Threads PRIVATE penumbra_warnings)

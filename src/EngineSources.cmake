@@ -28,7 +28,20 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/DemoScenes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorUi.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SceneExtraction.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/SceneLoader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SettingsBinding.cpp
+)
+list(APPEND PENUMBRA_ENGINE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/scene/JsonDocument.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/JsonObjectReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/PrimitiveMesh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SafeFileIo.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneEntityParser.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneFileIo.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneInstantiator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneParser.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneSerializer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneSettings.cpp
 )
 list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/BenchContext.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/App.h"
 #include "app/DemoScenes.h"
+#include "app/SceneLoader.h"
 #include "bench/BenchRunner.h"
 
 #include <cstdio>
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
         return kExitSuccess;
     }
     if (options->listScenes) {
-        for (const auto& s : demoScenes()) std::printf("%-10s %s\n", s.name, s.description);
+        for (const auto& s : availableScenes()) std::printf("%s\n", s.c_str());
         return kExitSuccess;
     }
     if (options->listDevices) {

@@ -35,6 +35,7 @@ penumbra_add_test(NAME penumbra_core_tests LIBS penumbra_core penumbra_test_supp
   core/HandlePoolTests.cpp
   core/ParameterRegistryTests.cpp
   core/ImageTests.cpp
+  assets/GltfLoaderTests.cpp assets/GltfHostileFileTests.cpp assets/GltfHostileDataTests.cpp
   core/GerstnerTests.cpp
   hierarchy/ComponentPoolTests.cpp
   hierarchy/HierarchyContextTests.cpp
@@ -45,6 +46,12 @@ penumbra_add_test(NAME penumbra_core_tests LIBS penumbra_core penumbra_test_supp
 
 penumbra_add_test(NAME penumbra_app_tests LIBS penumbra_engine SOURCES
   app/CommandLineTests.cpp
+)
+
+penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference SOURCES
+  reference/BvhTests.cpp
+  reference/ReferenceRendererTests.cpp
+  reference/ImageMetricsTests.cpp
 )
 
 include(${CMAKE_CURRENT_LIST_DIR}/GpuTests.cmake)

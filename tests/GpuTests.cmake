@@ -6,6 +6,7 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/GoldenImageTests.cpp
   render/ToneMappingTests.cpp
   render/WaterTests.cpp
+  render/StabilityTests.cpp
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES
@@ -16,3 +17,9 @@ penumbra_add_test(NAME penumbra_cli_tests LIBS penumbra_engine TIMEOUT 300 SOURC
   app/CliBinaryTests.cpp
 )
 add_dependencies(penumbra_cli_tests penumbra)
+penumbra_add_test(NAME penumbra_scene_tests LIBS penumbra_engine penumbra_test_support SOURCES
+  scene/SceneFileTests.cpp
+  scene/SceneSaveTests.cpp
+  scene/SceneInstantiatorTests.cpp
+  support/HeadlessFixture.cpp
+)

@@ -2,6 +2,7 @@
 #include "app/App.h"
 
 #include "app/SceneExtraction.h"
+#include "scene/SceneFile.h"
 
 #include <algorithm>
 #include <chrono>
@@ -42,6 +43,7 @@ double App::simulationTime(uint64_t frameIndex) const {
 
 int App::init() {
     bindSettings(mRegistry, mSettings, mCameraSettings);
+    // Check --set before opening anything; they are applied again after the scene's own settings.
     for (const auto& [key, value] : mOptions.sets) {
         if (Status s = mRegistry.set(key, value); !s) {
             std::fprintf(stderr, "penumbra: --set %s=%s: %s\n", key.c_str(), value.c_str(), s.error().message.c_str());
@@ -75,12 +77,21 @@ int App::init() {
     }
     mRender = std::move(*render);
     if (!switchScene(mOptions.scene)) return kExitUsage;
+    for (const auto& [key, value] : mOptions.sets) (void)mRegistry.set(key, value);
     return kExitSuccess;
 }
 
 bool App::switchScene(const std::string& name) {
-    auto loaded = buildDemoScene(name, mScene, *mRender);
+    // A scene starts from default settings plus its own; a failed load restores the old ones.
+    const RenderSettings previousSettings = mSettings;
+    const CameraSettings previousCamera = mCameraSettings;
+    mSettings = RenderSettings{};
+    mCameraSettings = CameraSettings{};
+    SceneSource source;
+    auto loaded = loadScene(name, mScene, *mRender, mRegistry, mLog, source);
     if (!loaded) {
+        mSettings = previousSettings;
+        mCameraSettings = previousCamera;
         std::fprintf(stderr, "penumbra: %s\n", loaded.error().message.c_str());
         mLog.error("scene", loaded.error().message);
         return false;
@@ -88,6 +99,7 @@ bool App::switchScene(const std::string& name) {
     mRender->waitIdle();
     releaseScene(mLoaded, mScene, *mRender);
     mLoaded = std::move(*loaded);
+    mSource = std::move(source);
     mCamera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
     mLog.info("scene", "loaded scene '" + name + "'");
     return true;
@@ -128,7 +140,8 @@ App::FrameResult App::frame(uint64_t index, bool last) {
                         .fps = realDt > 0 ? 1.0 / realDt : 0.0,
                         .deviceName = mRender->deviceName(),
                         .currentScene = mLoaded.name};
-        for (const auto& s : demoScenes()) in.scenes.emplace_back(s.name);
+        in.scenes = availableScenes();
+        in.scenePath = mSource.path;
         mEditor->build(float(dt), mRender->targetWidth(), mRender->targetHeight(), in, mScene);
     }
     const bool capture = last && !mOptions.screenshot.empty();
@@ -141,6 +154,12 @@ App::FrameResult App::frame(uint64_t index, bool last) {
     if (mEditor) {
         const std::string request = mEditor->takeSceneRequest();
         if (!request.empty() && request != mLoaded.name) switchScene(request);
+        const std::string savePath = mEditor->takeSaveRequest();
+        if (!savePath.empty()) {
+            const Status s = saveScene(savePath);
+            mEditor->setStatus(s ? "saved " + savePath : "save failed: " + s.error().message);
+            if (!s) mLog.error("scene", s.error().message);
+        }
     }
     if (capture) {
         if (Status s = writePng(mOptions.screenshot, mRender->capturedDisplay()); !s) {
@@ -150,6 +169,30 @@ App::FrameResult App::frame(uint64_t index, bool last) {
         mLog.info("app", "wrote " + mOptions.screenshot);
     }
     return drawn ? FrameResult::Drawn : FrameResult::Skipped;
+}
+
+Status App::saveScene(const std::string& path) {
+    if (!mSource.description)
+        return Error{"'" + mLoaded.name + "' is a built-in scene without a file; only scenes opened from .json can be saved"};
+    SceneDescription d = *mSource.description;
+    // The editor changes settings and the view; the file keeps its entities and materials.
+    const RenderSettings defaultsRender;
+    const CameraSettings defaultsCamera;
+    RenderSettings scratchRender = defaultsRender;
+    CameraSettings scratchCamera = defaultsCamera;
+    ParameterRegistry defaults;
+    bindSettings(defaults, scratchRender, scratchCamera);
+    d.settings.clear();
+    for (const Param& p : mRegistry.params()) {
+        const auto now = mRegistry.get(p.key), initial = defaults.get(p.key);
+        if (now && initial && *now != *initial) d.settings.emplace_back(p.key, *now);
+    }
+    d.camera = {mCamera.focus(), mCamera.distance(), mCamera.yawDeg(), mCamera.pitchDeg()};
+    if (Status s = saveSceneFileAtomic(path, d); !s) return s;
+    mSource.path = path;
+    mSource.description = std::move(d);
+    mLog.info("scene", "saved " + path);
+    return {};
 }
 
 void App::reportTimings() const {

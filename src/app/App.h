@@ -4,6 +4,7 @@
 #include "app/CommandLine.h"
 #include "app/DemoScenes.h"
 #include "app/EditorUi.h"
+#include "app/SceneLoader.h"
 #include "app/SettingsBinding.h"
 #include "penumbra/core/Log.h"
 #include "penumbra/core/ParameterRegistry.h"
@@ -32,6 +33,7 @@ private:
     enum class FrameResult { Drawn, Skipped, Failed };
     FrameResult frame(uint64_t index, bool last);
     bool switchScene(const std::string& name);
+    Status saveScene(const std::string& path);
     void reportTimings() const;
     double simulationTime(uint64_t frameIndex) const;
 
@@ -45,6 +47,7 @@ private:
     std::unique_ptr<EditorUi> mEditor;
     std::unique_ptr<RenderContext> mRender;
     LoadedScene mLoaded;
+    SceneSource mSource;
     CameraController mCamera;
     bool mHeadless = true;
     double mStartSeconds = 0.0;

@@ -17,6 +17,11 @@ public:
     void update(const Window* window, double dt, Mode mode, float flySpeed);
     void apply(Transform& transform) const;
     glm::vec3 position() const;
+    // Orbit state (for saving the view with a scene).
+    glm::vec3 focus() const { return mFocus; }
+    float distance() const { return mDistance; }
+    float yawDeg() const { return mYawDeg; }
+    float pitchDeg() const { return mPitchDeg; }
 
 private:
     glm::vec3 forward() const;

@@ -169,6 +169,7 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
 void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& render) {
     for (Entity e : loaded.entities) scene.destroyEntity(e);
     for (MaterialHandle m : loaded.materials) render.destroy(m);
+    for (TextureHandle t : loaded.textures) render.destroy(t);
     for (MeshHandle m : loaded.meshes) render.destroy(m);
     loaded = LoadedScene{};
 }

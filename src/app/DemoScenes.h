@@ -25,6 +25,7 @@ struct LoadedScene {
     std::vector<Entity> entities;
     std::vector<MeshHandle> meshes;
     std::vector<MaterialHandle> materials;
+    std::vector<TextureHandle> textures;
     glm::vec3 focus{0.0f};
     float distance = 10.0f;
     float yawDeg = 40.0f;

@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include <cstdio>
 #include <cstring>
 
 namespace penumbra {
@@ -22,6 +23,12 @@ EditorUi::EditorUi(Log& log, ParameterRegistry& registry, Window* window)
 EditorUi::~EditorUi() {
     if (mWindow) mWindow->shutdownImGui();
     ImGui::DestroyContext();
+}
+
+std::string EditorUi::takeSaveRequest() {
+    std::string s = std::move(mSaveRequest);
+    mSaveRequest.clear();
+    return s;
 }
 
 std::string EditorUi::takeSceneRequest() {
@@ -114,6 +121,14 @@ void EditorUi::optionsWindow(const UiFrameInput& in) {
             if (ImGui::Selectable(s.c_str(), s == in.currentScene)) mSceneRequest = s;
         ImGui::EndCombo();
     }
+    if (in.scenePath != mLastScenePath) {
+        mLastScenePath = in.scenePath;
+        std::snprintf(mSavePath, sizeof(mSavePath), "%s", in.scenePath.c_str());
+    }
+    ImGui::InputText("file", mSavePath, sizeof(mSavePath));
+    ImGui::SameLine();
+    if (ImGui::Button("Save") && mSavePath[0]) mSaveRequest = mSavePath;
+    if (!mStatus.empty()) ImGui::TextWrapped("%s", mStatus.c_str());
     std::string group;
     bool open = false;
     for (const Param& p : mRegistry.params()) {

@@ -20,6 +20,7 @@ struct UiFrameInput {
     std::string deviceName;
     std::vector<std::string> scenes;
     std::string currentScene;
+    std::string scenePath; // file the scene came from; empty for built-in scenes
 };
 
 // The ImGui editor: stats, every registered parameter (grouped by key prefix), the log console,
@@ -36,6 +37,9 @@ public:
     void build(float dt, uint32_t width, uint32_t height, const UiFrameInput& in, HierarchyContext& scene);
     // Scene the user picked this frame, or empty.
     std::string takeSceneRequest();
+    // Path the user asked to save the scene to this frame, or empty.
+    std::string takeSaveRequest();
+    void setStatus(std::string status) { mStatus = std::move(status); }
     bool visible() const { return mVisible; }
     void toggle() { mVisible = !mVisible; }
 
@@ -52,6 +56,10 @@ private:
     Window* mWindow;
     bool mVisible = true;
     std::string mSceneRequest;
+    std::string mSaveRequest;
+    std::string mStatus;
+    char mSavePath[512] = {};
+    std::string mLastScenePath;
     int mConsoleLevel = 0;
     char mConsoleFilter[128] = {};
     std::deque<float> mFrameTimes;

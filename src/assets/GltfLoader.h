@@ -22,7 +22,7 @@ struct GltfLoadOptions {
 
 // Loads a glTF 2.0 model (.gltf with external or data: URIs, or .glb) and validates it
 // completely before use. Never throws; user-caused failures come back as an Error naming the
-// file and the offending object. Thread-safe (no shared state between calls).
+// file and the offending object. Keeps no state between calls.
 Result<Model> loadGltf(const std::string& path, const GltfLoadOptions& options = {});
 
 } // namespace penumbra

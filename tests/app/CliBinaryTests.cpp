@@ -203,12 +203,12 @@ TEST(CliBinary, HelpPrintsUsageAndSucceeds) {
     }
 }
 
-TEST(CliBinary, ListScenesNamesEveryBuiltInScene) {
+TEST(CliBinary, ListScenesNamesEverySceneFileAndBuiltInScene) {
     const RunResult r = runPenumbra({"--list-scenes"});
     EXPECT_EQ(r.exitCode, kExitSuccess) << r;
-    EXPECT_EQ(r.out.rfind("default", 0), 0u) << r;
+    EXPECT_EQ(r.out.rfind("default\n", 0), 0u) << r;
     for (const DemoSceneInfo& s : demoScenes())
-        EXPECT_NE(r.out.find(std::string(s.name) + " "), std::string::npos) << s.name << "\n" << r;
+        EXPECT_NE(r.out.find(std::string(s.name) + "\n"), std::string::npos) << s.name << "\n" << r;
 }
 
 TEST(CliBinary, ListDevicesShowsLavapipe) {

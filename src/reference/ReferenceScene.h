@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Renderer-independent scene for the CPU reference renderer: plain data in world space except
+// for mesh vertices, which are in object space and placed by `world`.
+#include "penumbra/core/MeshData.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace penumbra {
+
+struct ReferenceMaterial {
+    glm::vec3 albedo{0.8f}; // linear
+    float specular = 0.5f;  // Blinn-Phong specular strength
+    float shininess = 32.0f;
+    float emissive = 0.0f;  // adds albedo * emissive
+};
+
+// Triangle mesh; counter-clockwise front faces as the GPU culls them (after `world`, so a
+// mirroring transform flips which side is front, as rasterization does).
+struct ReferenceMesh {
+    MeshData mesh;
+    glm::mat4 world{1.0f};
+    ReferenceMaterial material;
+    bool castShadows = true;
+};
+
+struct ReferenceSphere {
+    glm::vec3 centre{0.0f};
+    float radius = 1.0f;
+    ReferenceMaterial material;
+    bool castShadows = true;
+};
+
+// Infinite plane y = height, visible from both sides.
+struct ReferencePlane {
+    float height = 0.0f;
+    ReferenceMaterial material;
+    bool castShadows = true;
+};
+
+struct ReferenceSun {
+    glm::vec3 toSun{0.0f, 1.0f, 0.0f}; // unit vector toward the sun
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+};
+
+// Radiance color * intensity * attenuation(d), with
+// attenuation = clamp(1 - (d / range)^4, 0, 1)^2 / (d^2 + 1).
+struct PointLight {
+    glm::vec3 position{0.0f};
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 10.0f;
+};
+
+// As PointLight, times smoothstep(cosOuter, cosInner, dot(direction, -toLight)).
+struct SpotLight {
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f}; // unit vector along the cone's axis
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 10.0f;
+    float cosInner = 0.95f; // full intensity inside this cone
+    float cosOuter = 0.9f;  // no light outside this one
+};
+
+struct ReferenceScene {
+    std::vector<ReferenceMesh> meshes;
+    std::vector<ReferenceSphere> spheres;
+    std::vector<ReferencePlane> planes;
+    ReferenceSun sun;
+    glm::vec3 ambient{0.0f}; // already scaled by the ambient intensity
+    std::vector<PointLight> pointLights;
+    std::vector<SpotLight> spotLights;
+    // Vulkan conventions as SceneView: clip depth 0..1, Y flipped (row 0 at the top). The far
+    // plane must be finite.
+    glm::mat4 view{1.0f};
+    glm::mat4 proj{1.0f};
+};
+
+} // namespace penumbra

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// Where shadow mapping is known to fail: grazing and overhead suns, a sun below the horizon,
+// light parallel to the light-view up vector. Each case asserts a bound on its metric.
+#include "penumbra/hierarchy/Primitives.h"
+#include "support/CpuShading.h"
+#include "support/HeadlessFixture.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+
+namespace penumbra {
+namespace {
+
+glm::vec3 sunFrom(float azimuthDeg, float elevationDeg) {
+    const float az = glm::radians(azimuthDeg), el = glm::radians(elevationDeg);
+    return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+}
+
+class Stability : public HeadlessRenderTest {
+protected:
+    void SetUp() override {
+        HeadlessRenderTest::SetUp();
+        createRender(160, 120);
+        auto plane = mRender->createMesh(makePlane(60.0f, 60.0f, 1), "ground");
+        auto cube = mRender->createMesh(makeCube(2.0f), "box");
+        ASSERT_TRUE(plane.ok() && cube.ok());
+        mPlane = *plane;
+        mCube = *cube;
+        mMaterial = material({0.5f, 0.5f, 0.5f}, 0.0f, 8.0f);
+        addObject(mPlane, mMaterial, {0, 0, 0});
+        mSun = addSun({0, 1, 0}, glm::vec3(1.0f), 1.5f);
+        mCamera = addCamera({0, 4, 10}, {0, 0, -6}, 60.0f);
+    }
+    void aim(glm::vec3 toSun) {
+        const glm::vec3 up = std::abs(toSun.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+        mScene.get<Transform>(mSun)->rotation = glm::quatLookAt(-glm::normalize(toSun), up);
+    }
+    // Shadow factors of the visible ground, rendered with the shadow-factor debug view.
+    std::vector<float> groundShadow(const RenderSettings& base) {
+        RenderSettings s = base;
+        s.debugView = int(DebugView::ShadowFactor);
+        s.sky.enabled = false;
+        const SceneView view = renderOnce(mCamera, s, {.hdr = true});
+        const ImageF& hdr = mRender->capturedHdr();
+        const glm::mat4 inv = glm::inverse(view.proj * view.view);
+        std::vector<float> out;
+        for (uint32_t y = 0; y < mHeight; ++y)
+            for (uint32_t x = 0; x < mWidth; ++x) {
+                const Ray r = cameraRay(inv, x, y, mWidth, mHeight);
+                const auto t = intersectPlaneY(r, 0.0f);
+                if (!t) continue;
+                const glm::vec3 p = r.origin + *t * r.direction;
+                if (std::abs(p.x) < 28.0f && std::abs(p.z) < 28.0f) out.push_back(hdr.at(x, y).r);
+            }
+        return out;
+    }
+    static bool allFinite(const ImageF& img) {
+        for (float v : img.rgba)
+            if (!std::isfinite(v)) return false;
+        return true;
+    }
+    MeshHandle mPlane, mCube;
+    MaterialHandle mMaterial;
+    Entity mSun, mCamera;
+};
+
+// Acne: ground that nothing occludes must stay lit at grazing suns, with the default biases.
+TEST_F(Stability, NoAcneOnOpenGroundFromGrazingToOverheadSun) {
+    for (float elevation : {1.0f, 5.0f, 15.0f, 45.0f, 90.0f}) {
+        aim(sunFrom(30.0f, elevation));
+        const std::vector<float> f = groundShadow(RenderSettings{});
+        ASSERT_GT(f.size(), 5000u);
+        size_t dark = 0;
+        for (float v : f) dark += v < 0.5f ? 1 : 0;
+        EXPECT_LE(double(dark) / double(f.size()), 0.005) << "elevation " << elevation << ": " << dark << " of "
+                                                            << f.size() << " ground pixels falsely shadowed";
+    }
+}
+
+// An overhead sun is parallel to the usual light-view up vector (a singular lookAt): the map must
+// stay valid. Straight down, a box shadows only its own footprint, hidden under it, so all
+// visible ground stays lit and every pixel finite.
+TEST_F(Stability, OverheadSunParallelToUpGivesAValidShadowMap) {
+    addObject(mCube, mMaterial, {0, 1, 0});
+    aim({0.0f, 1.0f, 0.0f});
+    const std::vector<float> f = groundShadow(RenderSettings{});
+    EXPECT_TRUE(allFinite(mRender->capturedHdr()));
+    size_t lit = 0;
+    for (float v : f) lit += v > 0.5f ? 1 : 0;
+    EXPECT_GE(double(lit) / double(f.size()), 0.99);
+}
+
+// Below the horizon the sun lights nothing from above: the ground shows ambient light only and
+// the sky's sun disc and glow are gone.
+TEST_F(Stability, SunBelowTheHorizonLeavesOnlyAmbientLight) {
+    RenderSettings s;
+    s.sky.enabled = false;
+    aim(sunFrom(30.0f, -10.0f));
+    renderOnce(mCamera, s, {.hdr = true});
+    const ImageF& hdr = mRender->capturedHdr();
+    ASSERT_TRUE(allFinite(hdr));
+    const glm::vec3 ambient = s.sun.ambientColor * s.sun.ambientIntensity * 0.5f; // albedo 0.5
+    const glm::vec3 centre = glm::vec3(hdr.at(mWidth / 2, mHeight * 3 / 4));
+    EXPECT_NEAR(centre.r, ambient.r, 1e-3f);
+    EXPECT_NEAR(centre.b, ambient.b, 1e-3f);
+    // The sky toward a sunken sun keeps no disc: no pixel brighter than the horizon gradient.
+    s.sky.enabled = true;
+    Entity skyCam = addCamera({0, 1, 0}, glm::vec3(0, 1, 0) + sunFrom(30.0f, 0.0f), 60.0f);
+    renderOnce(skyCam, s, {.hdr = true});
+    float brightest = 0.0f;
+    for (size_t i = 0; i < mRender->capturedHdr().rgba.size(); i += 4)
+        brightest = std::max(brightest, mRender->capturedHdr().rgba[i]);
+    EXPECT_LT(brightest, 1.5f) << "a sun disc (radiance ~" << 1.5f * s.sky.sunDiscScale << ") is visible";
+}
+
+// Degenerate bounds: a single caster with zero extent (all vertices at one point).
+TEST_F(Stability, ZeroSizeBoundsDoNotBreakTheShadowFit) {
+    MeshData point = makeCube(1.0f);
+    for (Vertex& v : point.vertices) v.position = glm::vec3(0.0f);
+    auto mesh = mRender->createMesh(point, "point");
+    ASSERT_TRUE(mesh.ok());
+    HierarchyContext& s = mScene;
+    s.destroyEntity(mSun);
+    Entity lonely = addObject(*mesh, mMaterial, {3, 0, 3});
+    (void)lonely;
+    mSun = addSun(sunFrom(0.0f, 50.0f), glm::vec3(1.0f), 1.0f);
+    renderOnce(mCamera, RenderSettings{}, {.hdr = true});
+    EXPECT_TRUE(allFinite(mRender->capturedHdr()));
+}
+
+} // namespace
+} // namespace penumbra
