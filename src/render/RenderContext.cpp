@@ -81,7 +81,7 @@ Status RenderContext::init() {
     mShaders = std::make_unique<ShaderLibrary>(
         PENUMBRA_SHADER_DIR, mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
     // Compile every built-in shader up front: a broken shader tree is a start-up error, not an abort.
-    for (const char* name : {"scene.vert", "scene.frag", "shadow.vert", "fullscreen.vert", "sky.frag", "post.frag"})
+    for (const char* name : {"scene.vert", "scene.frag", "shadow.vert", "fullscreen.vert", "sky.vert", "sky.frag", "post.frag"})
         if (auto s = mShaders->get(name); !s) return s.error();
     mPipelines = std::make_unique<PipelineCache>(*mDevice, *mShaders, *mFrames);
     mFrameResources = std::make_unique<FrameResources>(*mDevice, *mResources);

@@ -15,7 +15,7 @@ namespace penumbra {
 ScenePass::ScenePass(VulkanDevice& device, GpuResources& resources, PipelineCache& pipelines, FrameResources& frame,
                      VkExtent2D extent)
     : mDevice(device), mResources(resources), mPipelines(pipelines), mFrame(frame) {
-    PipelineKey sky{.vertexShader = "fullscreen.vert",
+    PipelineKey sky{.vertexShader = "sky.vert",
                     .fragmentShader = "sky.frag",
                     .vertexInput = VertexInput::None,
                     .cullMode = VK_CULL_MODE_NONE,
