@@ -6,6 +6,7 @@
 #include "penumbra/render/RenderContext.h"
 
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
 
 #include <cmath>
 
@@ -106,18 +107,18 @@ Status buildTerrain(SceneBuilder& b, LoadedScene& out) {
     return {};
 }
 
-Status buildWater(SceneBuilder& b, LoadedScene& out, RenderContext& render) {
+Status buildWater(SceneBuilder& b, LoadedScene& out, RenderContext& render, const WaterSettings* water) {
     // The grid is displaced in water.vert; 2 subdivisions a metre resolve the shortest default wave.
     PENUMBRA_TRY(grid, b.mesh(makePlane(60.0f, 60.0f, 160), "water"));
     PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
     PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
-    MaterialDesc water;
-    water.name = "water";
-    water.vertexShader = "water.vert";
-    water.fragmentShader = "water.frag";
-    water.cull = CullMode::None;
-    water.vertexLayout = VertexLayout::PositionOnly;
-    auto waterMaterial = render.createMaterial(water);
+    MaterialDesc surface;
+    surface.name = "water";
+    surface.vertexShader = "water.vert";
+    surface.fragmentShader = "water.frag";
+    surface.cull = CullMode::None;
+    surface.vertexLayout = VertexLayout::PositionOnly;
+    auto waterMaterial = render.createMaterial(surface);
     if (!waterMaterial) return waterMaterial.error();
     out.materials.push_back(*waterMaterial);
     PENUMBRA_TRY(stone, b.material("stone", {0.45f, 0.42f, 0.38f}, 0.1f, 16.0f));
@@ -126,11 +127,75 @@ Status buildWater(SceneBuilder& b, LoadedScene& out, RenderContext& render) {
     b.scene().get<Render>(sea)->castShadows = false; // the shadow pass does not displace the grid
     b.object("Pier post", *cube, *stone, {-4.0f, 1.0f, -2.0f}, glm::vec3(0.8f, 5.0f, 0.8f));
     b.object("Pier post 2", *cube, *stone, {-1.0f, 1.0f, -5.0f}, glm::vec3(0.8f, 5.0f, 0.8f));
-    b.object("Buoy", *sphere, *buoy, {3.0f, 0.4f, 1.0f}, glm::vec3(0.7f));
+    PENUMBRA_TRY(crate, b.material("crate", {0.55f, 0.38f, 0.2f}, 0.2f, 16.0f));
+    const std::pair<glm::vec3, float> floats[] = {{{3.0f, 0.0f, 1.0f}, 0.35f}, {{-2.0f, 0.0f, 4.0f}, 0.25f},
+                                                 {{6.0f, 0.0f, -4.0f}, 0.3f}};
+    for (int i = 0; i < 3; ++i) {
+        const auto [rest, sink] = floats[i];
+        Entity e = i == 0 ? b.object("Buoy", *sphere, *buoy, rest, glm::vec3(0.7f))
+                          : b.object("Crate " + std::to_string(i), *cube, *crate, rest, glm::vec3(0.9f));
+        if (!water) continue;
+        // Floating: ride the same Gerstner surface the vertex shader draws, sunk by `sink`.
+        b.scene().add(e, Tick{[water, rest, sink](Entity, Transform& t, double time, double) {
+            const glm::vec3 p = gerstnerPosition(*water, {rest.x, rest.z}, float(time));
+            const glm::vec3 n = gerstnerNormal(*water, {rest.x, rest.z}, float(time));
+            t.position = p - glm::vec3(0.0f, sink, 0.0f);
+            t.rotation = glm::rotation(glm::vec3(0, 1, 0), n);
+        }});
+    }
     out.focus = {0.0f, 0.5f, 0.0f};
     out.distance = 22.0f;
     out.yawDeg = 10.0f;
-    out.pitchDeg = -14.0f;
+    out.pitchDeg = -10.0f;
+    // Sunset: a low, warm sun ahead of the camera, a darker sky and exposure up a little.
+    out.settings = {{"sun.elevation", "5"}, {"sun.azimuth", "195"}, {"sun.color", "1,0.5,0.25"},
+                    {"sun.intensity", "2.2"}, {"sun.ambient", "0.18"}, {"sun.ambientColor", "0.6,0.45,0.45"},
+                    {"post.exposure", "0.3"}};
+    return {};
+}
+
+// An orrery: planets on rotating pivots, a moon on a planet's pivot; every motion is a per-tick
+// callback on a parent transform, children follow through the hierarchy.
+Status buildOrrery(SceneBuilder& b, LoadedScene& out) {
+    PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
+    PENUMBRA_TRY(disc, b.mesh(makeUvSphere(1.0f, 48, 8), "disc"));
+    PENUMBRA_TRY(plane, b.mesh(makePlane(30.0f, 30.0f, 2), "table"));
+    PENUMBRA_TRY(table, b.material("table", {0.18f, 0.12f, 0.08f}, 0.1f, 16.0f));
+    PENUMBRA_TRY(brass, b.material("brass", {0.8f, 0.6f, 0.25f}, 0.9f, 96.0f));
+    PENUMBRA_TRY(sunMat, b.material("sun", {1.0f, 0.75f, 0.3f}, 0.0f, 8.0f));
+    PENUMBRA_TRY(blue, b.material("planet", {0.2f, 0.4f, 0.85f}, 0.5f, 48.0f));
+    PENUMBRA_TRY(red, b.material("mars", {0.75f, 0.3f, 0.15f}, 0.3f, 24.0f));
+    PENUMBRA_TRY(grey, b.material("moon", {0.6f, 0.6f, 0.6f}, 0.2f, 16.0f));
+    HierarchyContext& s = b.scene();
+    b.object("Table", *plane, *table, {0, 0, 0});
+    b.object("Base", *disc, *brass, {0, 0.1f, 0}, glm::vec3(1.5f, 0.1f, 1.5f));
+    Entity core = b.object("Sun", *sphere, *sunMat, {0, 2.0f, 0}, glm::vec3(0.8f));
+    auto pivot = [&](const std::string& name, Entity parent, float radiansPerSecond) {
+        Entity e = s.createEntity(name);
+        s.add(e, Transform{});
+        s.add(e, Tick{[radiansPerSecond](Entity, Transform& t, double time, double) {
+            t.rotation = glm::angleAxis(float(time) * radiansPerSecond, glm::vec3(0, 1, 0));
+        }});
+        s.setParent(e, parent);
+        out.entities.push_back(e);
+        return e;
+    };
+    // Pivots hang under the sun but must not inherit its scale: scale the sun's mesh child instead.
+    s.get<Transform>(core)->scale = glm::vec3(1.0f);
+    Entity earthOrbit = pivot("Earth orbit", core, 0.5f);
+    Entity earth = b.object("Earth", *sphere, *blue, {4.0f, 0, 0}, glm::vec3(0.45f));
+    s.setParent(earth, earthOrbit);
+    Entity moonOrbit = pivot("Moon orbit", earth, 2.0f);
+    Entity moon = b.object("Moon", *sphere, *grey, {2.2f, 0, 0}, glm::vec3(0.35f));
+    s.setParent(moon, moonOrbit);
+    Entity marsOrbit = pivot("Mars orbit", core, 0.3f);
+    Entity mars = b.object("Mars", *sphere, *red, {6.5f, 0, 0}, glm::vec3(0.35f));
+    s.setParent(mars, marsOrbit);
+    out.focus = {0.0f, 1.5f, 0.0f};
+    out.distance = 16.0f;
+    out.yawDeg = 25.0f;
+    out.pitchDeg = -30.0f;
+    out.settings = {{"sun.elevation", "55"}, {"sun.azimuth", "140"}};
     return {};
 }
 
@@ -139,17 +204,20 @@ Status buildWater(SceneBuilder& b, LoadedScene& out, RenderContext& render) {
 std::vector<DemoSceneInfo> demoScenes() {
     return {{"default", "ground plane and primitives casting shadows on each other, sky and sun"},
             {"terrain", "a heightmap grid from a function with spheres above it"},
-            {"water", "Gerstner waves with Fresnel sky reflection, sun glints and a depth colour"}};
+            {"water", "a Gerstner sea at sunset with floating objects (Fresnel sky reflection, sun glints)"},
+            {"hierarchy", "an orrery: parented transforms animated by per-tick callbacks"}};
 }
 
-Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render) {
+Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,
+                                   const WaterSettings* water) {
     LoadedScene out;
     out.name = name;
     SceneBuilder b(scene, render, out);
     Status s;
     if (name == "default") s = buildDefault(b, out);
     else if (name == "terrain") s = buildTerrain(b, out);
-    else if (name == "water") s = buildWater(b, out, render);
+    else if (name == "water") s = buildWater(b, out, render, water);
+    else if (name == "hierarchy") s = buildOrrery(b, out);
     else if (name.find('.') != std::string::npos) {
         s = Error{"--scene: '" + name + "': loading scene and glTF files is not implemented yet; "
                   "use a built-in scene (--list-scenes)"};

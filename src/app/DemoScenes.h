@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "penumbra/core/Gerstner.h"
 #include "penumbra/core/Result.h"
 #include "penumbra/hierarchy/HierarchyContext.h"
 #include "penumbra/render/Material.h"
@@ -26,14 +27,18 @@ struct LoadedScene {
     std::vector<MeshHandle> meshes;
     std::vector<MaterialHandle> materials;
     std::vector<TextureHandle> textures;
+    // Parameter settings of a built-in scene (key, value), applied after it is built.
+    std::vector<std::pair<std::string, std::string>> settings;
     glm::vec3 focus{0.0f};
     float distance = 10.0f;
     float yawDeg = 40.0f;
     float pitchDeg = -25.0f;
 };
 
-// Builds a built-in scene; an unknown name is an error listing the scenes.
-Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render);
+// Builds a built-in scene; an unknown name is an error listing the scenes. `water` (optional)
+// is the live water state floating objects follow; it must outlive the scene.
+Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,
+                                   const WaterSettings* water = nullptr);
 void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& render);
 // Points the sun entity at the given direction (toward the sun) with the given light values.
 void aimSun(HierarchyContext& scene, Entity sun, glm::vec3 toSun, glm::vec3 color, float intensity);
