@@ -27,19 +27,39 @@ find_package(TinyGLTF CONFIG REQUIRED)
 target_link_libraries(penumbra_core PUBLIC glm::glm PRIVATE PkgConfig::STB TinyGLTF::TinyGLTF penumbra_warnings)
 
 include(${CMAKE_CURRENT_LIST_DIR}/EngineSources.cmake)
-add_library(penumbra_engine STATIC ${PENUMBRA_ENGINE_SOURCES})
-target_include_directories(penumbra_engine PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders/include)
-target_compile_definitions(penumbra_engine PUBLIC
+# The engine is compiled once (penumbra_engine_objects) and archived twice: penumbra_engine with
+# the GLFW window (the app and every test), penumbra_engine_headless with the window stubs.
+add_library(penumbra_engine_objects OBJECT ${PENUMBRA_ENGINE_SOURCES})
+target_include_directories(penumbra_engine_objects PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders/include)
+target_compile_definitions(penumbra_engine_objects PUBLIC
   PENUMBRA_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
   PENUMBRA_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
-target_link_libraries(penumbra_engine
-  PUBLIC penumbra_core
-  PRIVATE Vulkan::Vulkan glfw glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+target_link_libraries(penumbra_engine_objects
+  PUBLIC penumbra_core penumbra_reference
+  PRIVATE Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           PkgConfig::IMGUI nlohmann_json::nlohmann_json Threads::Threads penumbra_warnings)
+
+add_library(penumbra_window_glfw OBJECT ${PENUMBRA_WINDOW_GLFW_SOURCES})
+target_include_directories(penumbra_window_glfw PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(penumbra_window_glfw PUBLIC penumbra_core PRIVATE Vulkan::Vulkan glfw PkgConfig::IMGUI penumbra_warnings)
+
+add_library(penumbra_window_none OBJECT ${PENUMBRA_WINDOW_NONE_SOURCES})
+target_include_directories(penumbra_window_none PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(penumbra_window_none PUBLIC penumbra_core PRIVATE Vulkan::Vulkan penumbra_warnings)
+
+add_library(penumbra_engine STATIC)
+target_link_libraries(penumbra_engine PUBLIC penumbra_engine_objects penumbra_window_glfw)
+add_library(penumbra_engine_headless STATIC)
+target_link_libraries(penumbra_engine_headless PUBLIC penumbra_engine_objects penumbra_window_none)
 
 add_executable(penumbra main.cpp)
 target_link_libraries(penumbra PRIVATE penumbra_engine penumbra_warnings)
 set_target_properties(penumbra PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Offscreen only, no GLFW/X11 at run time: what tools/make_bundle.sh packs (docs/bundle.md).
+add_executable(penumbra-headless main.cpp)
+target_link_libraries(penumbra-headless PRIVATE penumbra_engine_headless penumbra_warnings)
+set_target_properties(penumbra-headless PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # CPU reference renderer and image metrics: the ground truth GPU output is measured against.
 add_library(penumbra_reference STATIC reference/Bvh.cpp reference/ReferenceRenderer.cpp reference/ImageMetrics.cpp)

@@ -1,6 +1,9 @@
+# SPDX-License-Identifier: MIT
+# Everything of the engine except the window system; one of the two window implementations
+# below completes it (penumbra: GLFW; penumbra-headless: none, so no GLFW/X11 at run time).
 set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/CommandLine.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/window/Window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/core/Paths.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/RenderContext.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/FrameResources.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/PipelineCache.cpp
@@ -20,13 +23,23 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Pipelines.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/RenderPasses.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Readback.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Surface.cpp
 )
 list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/App.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/CameraController.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/DemoScenes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorActions.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorCommands.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorComponentCommands.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorConsole.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorHierarchy.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorInspector.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorOptions.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorSceneMenu.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorScript.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorStats.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorUi.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/ModelInstantiator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SceneExtraction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SceneLoader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SettingsBinding.cpp
@@ -36,6 +49,8 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/scene/JsonObjectReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/PrimitiveMesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/SafeFileIo.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneCapture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/SceneComponents.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/SceneEntityParser.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/SceneFileIo.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/SceneInstantiator.cpp
@@ -51,5 +66,17 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/AnalyticScene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/GerstnerExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowBiasExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
+)
+
+# The only files that include GLFW (and ImGui's GLFW backend).
+set(PENUMBRA_WINDOW_GLFW_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/window/Window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/Surface.cpp
+)
+# Stubs: Window::create fails, no surface; for penumbra-headless.
+set(PENUMBRA_WINDOW_NONE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/window/WindowHeadless.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/SurfaceHeadless.cpp
 )

@@ -7,6 +7,7 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/ToneMappingTests.cpp
   render/WaterTests.cpp
   render/StabilityTests.cpp
+  render/DemoSceneTests.cpp
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES
@@ -23,3 +24,9 @@ penumbra_add_test(NAME penumbra_scene_tests LIBS penumbra_engine penumbra_test_s
   scene/SceneInstantiatorTests.cpp
   support/HeadlessFixture.cpp
 )
+penumbra_add_test(NAME penumbra_bench_tests LIBS penumbra_engine SOURCES
+  bench/ShadowExperimentTests.cpp
+)
+penumbra_add_test(NAME penumbra_model_tests LIBS penumbra_engine penumbra_test_support SOURCES app/ModelSceneTests.cpp support/HeadlessFixture.cpp)
+penumbra_add_test(NAME penumbra_editor_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 600 SOURCES
+  app/EditorTests.cpp app/EditorRoundTripTests.cpp support/HeadlessFixture.cpp support/XvfbServer.cpp)

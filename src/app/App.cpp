@@ -2,7 +2,6 @@
 #include "app/App.h"
 
 #include "app/SceneExtraction.h"
-#include "scene/SceneFile.h"
 
 #include <algorithm>
 #include <chrono>
@@ -100,7 +99,12 @@ bool App::switchScene(const std::string& name) {
     releaseScene(mLoaded, mScene, *mRender);
     mLoaded = std::move(*loaded);
     mSource = std::move(source);
+    // Built-in scenes carry their settings in code (scene files apply theirs while loading).
+    for (const auto& [key, value] : mLoaded.settings)
+        if (Status s = mRegistry.set(key, value); !s) mLog.warn("scene", s.error().message);
     mCamera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
+    mSceneNames = availableScenes();
+    if (mEditor) mEditor->sceneLoaded();
     mLog.info("scene", "loaded scene '" + name + "'");
     return true;
 }
@@ -111,6 +115,7 @@ App::FrameResult App::frame(uint64_t index, bool last) {
     mLastFrameSeconds = wallNow;
     const double dt = mOptions.time ? kFixedDt : realDt;
     const double t = simulationTime(index);
+    EditorRequests requests;
 
     if (mWindow) {
         mWindow->pollEvents();
@@ -120,7 +125,10 @@ App::FrameResult App::frame(uint64_t index, bool last) {
         }
         if (mWindow->consumeResized()) mRender->notifyWindowResized();
         if (mWindow->keyPressed(Key::F1) && mEditor) mEditor->toggle();
-        if (mWindow->keyPressed(Key::Escape)) mWindow->requestClose();
+        // Esc also ends a text edit in the editor; only outside one does it quit.
+        if (mWindow->keyPressed(Key::Escape) && !mWindow->uiCapturesKeyboard()) mWindow->requestClose();
+        requests.reloadShaders = mWindow->keyPressed(Key::F5);
+        requests.screenshot = mWindow->keyPressed(Key::F12);
         if (index % 30 == 0) mRender->reloadChangedShaders();
     }
 
@@ -130,37 +138,41 @@ App::FrameResult App::frame(uint64_t index, bool last) {
     if (Camera* cam = mScene.get<Camera>(mLoaded.camera)) cam->verticalFovRad = glm::radians(mCameraSettings.verticalFovDeg);
     mScene.updateTransforms(t, dt);
 
-    const float aspect = float(mRender->targetWidth()) / float(std::max(1u, mRender->targetHeight()));
-    SceneView view = extractSceneView(mScene, mLoaded.camera, aspect, *mRender, t);
-
+    // The editor edits the scene before it is extracted, so this frame draws the result.
     const RenderStats before = mRender->stats();
     if (mEditor) {
         UiFrameInput in{.stats = &before,
                         .cpuMs = mCpuMs.empty() ? 0.0 : mCpuMs.back(),
                         .fps = realDt > 0 ? 1.0 / realDt : 0.0,
                         .deviceName = mRender->deviceName(),
-                        .currentScene = mLoaded.name};
-        in.scenes = availableScenes();
-        in.scenePath = mSource.path;
-        mEditor->build(float(dt), mRender->targetWidth(), mRender->targetHeight(), in, mScene);
+                        .scenes = mSceneNames,
+                        .currentScene = mLoaded.name,
+                        .scenePath = mSource.path};
+        EditorScene target{mScene, *mRender, mLoaded};
+        mEditor->build(float(dt), mRender->targetWidth(), mRender->targetHeight(), in, target);
+        mUiMs.push_back(mEditor->lastBuildMs());
+        EditorRequests asked = mEditor->takeRequests();
+        asked.reloadShaders = asked.reloadShaders || requests.reloadShaders;
+        asked.screenshot = asked.screenshot || requests.screenshot;
+        requests = std::move(asked);
     }
+    const float aspect = float(mRender->targetWidth()) / float(std::max(1u, mRender->targetHeight()));
+    SceneView view = extractSceneView(mScene, mLoaded.camera, aspect, *mRender, t);
+
     const bool capture = last && !mOptions.screenshot.empty();
     const double cpuStart = nowSeconds();
-    const bool drawn = mRender->renderFrame(view, mSettings, {.display = capture, .includeUi = mOptions.ui});
+    const bool drawn = mRender->renderFrame(
+        view, mSettings, {.display = capture || requests.screenshot, .includeUi = capture && mOptions.ui});
     mCpuMs.push_back((nowSeconds() - cpuStart) * 1000.0);
     if (drawn) mGpuMs.push_back(mRender->stats().gpuMs);
     if (mFirstFrameSeconds < 0) mFirstFrameSeconds = nowSeconds() - mStartSeconds;
 
-    if (mEditor) {
-        const std::string request = mEditor->takeSceneRequest();
-        if (!request.empty() && request != mLoaded.name) switchScene(request);
-        const std::string savePath = mEditor->takeSaveRequest();
-        if (!savePath.empty()) {
-            const Status s = saveScene(savePath);
-            mEditor->setStatus(s ? "saved " + savePath : "save failed: " + s.error().message);
-            if (!s) mLog.error("scene", s.error().message);
-        }
+    if (requests.screenshot && drawn) {
+        auto shot = mActions.writeScreenshot(mRender->capturedDisplay());
+        if (!shot) mLog.error("app", shot.error().message);
+        if (mEditor) mEditor->setStatus(shot ? "wrote " + *shot : shot.error().message);
     }
+    handleEditorRequests(requests);
     if (capture) {
         if (Status s = writePng(mOptions.screenshot, mRender->capturedDisplay()); !s) {
             std::fprintf(stderr, "penumbra: --screenshot: %s\n", s.error().message.c_str());
@@ -171,28 +183,36 @@ App::FrameResult App::frame(uint64_t index, bool last) {
     return drawn ? FrameResult::Drawn : FrameResult::Skipped;
 }
 
-Status App::saveScene(const std::string& path) {
-    if (!mSource.description)
-        return Error{"'" + mLoaded.name + "' is a built-in scene without a file; only scenes opened from .json can be saved"};
-    SceneDescription d = *mSource.description;
-    // The editor changes settings and the view; the file keeps its entities and materials.
-    const RenderSettings defaultsRender;
-    const CameraSettings defaultsCamera;
-    RenderSettings scratchRender = defaultsRender;
-    CameraSettings scratchCamera = defaultsCamera;
-    ParameterRegistry defaults;
-    bindSettings(defaults, scratchRender, scratchCamera);
-    d.settings.clear();
-    for (const Param& p : mRegistry.params()) {
-        const auto now = mRegistry.get(p.key), initial = defaults.get(p.key);
-        if (now && initial && *now != *initial) d.settings.emplace_back(p.key, *now);
+Result<size_t> App::saveScene(const std::string& path) {
+    const EditorScene target{mScene, *mRender, mLoaded};
+    const bool fly = CameraController::Mode(mCameraSettings.mode) == CameraController::Mode::Fly;
+    auto saved = mActions.save(path, target, mSource, EditorActions::describeCamera(mCamera, fly));
+    if (!saved) return saved;
+    if (mEditor) mEditor->sceneSaved();
+    mSceneNames = availableScenes();
+    return saved;
+}
+
+void App::handleEditorRequests(const EditorRequests& r) {
+    if (r.reloadShaders) {
+        mRender->reloadChangedShaders();
+        mLog.info("app", "reloaded changed shaders");
     }
-    d.camera = {mCamera.focus(), mCamera.distance(), mCamera.yawDeg(), mCamera.pitchDeg()};
-    if (Status s = saveSceneFileAtomic(path, d); !s) return s;
-    mSource.path = path;
-    mSource.description = std::move(d);
-    mLog.info("scene", "saved " + path);
-    return {};
+    std::string status;
+    if (r.save || !r.saveAs.empty()) {
+        const std::string path = r.saveAs.empty() ? mSource.path : r.saveAs;
+        auto saved = path.empty() ? Result<size_t>(Error{"'" + mLoaded.name + "' has no file: use Save as"})
+                                  : saveScene(path);
+        if (!saved) mLog.error("scene", saved.error().message);
+        if (!saved) status = "save failed: " + saved.error().message;
+        else status = "saved " + path;
+        if (saved && *saved) status += "; " + std::to_string(*saved) + " entities lost their mesh (see the console)";
+    }
+    // Reload reads the file again (a built-in scene is rebuilt), discarding unsaved edits.
+    std::string open = r.open;
+    if (open.empty() && r.reload) open = mSource.path.empty() ? mLoaded.name : mSource.path;
+    if (!open.empty()) status = switchScene(open) ? "opened " + open : "could not open " + open + " (see the console)";
+    if (mEditor && !status.empty()) mEditor->setStatus(status);
 }
 
 void App::reportTimings() const {
@@ -203,6 +223,10 @@ void App::reportTimings() const {
                 mFirstFrameSeconds * 1000.0);
     std::printf("  cpu frame (record+submit+wait) median %.2f ms\n",
                 median(std::vector<double>(mCpuMs.begin() + long(skip), mCpuMs.end())));
+    if (mUiMs.size() > skip)
+        std::printf("  editor UI build median %.3f ms, max %.3f ms\n",
+                    median(std::vector<double>(mUiMs.begin() + long(skip), mUiMs.end())),
+                    *std::max_element(mUiMs.begin() + long(skip), mUiMs.end()));
     for (size_t p = 0; p < size_t(PassId::Count); ++p) {
         std::vector<double> v;
         for (size_t i = skip; i < mGpuMs.size(); ++i)

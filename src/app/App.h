@@ -3,6 +3,7 @@
 #include "app/CameraController.h"
 #include "app/CommandLine.h"
 #include "app/DemoScenes.h"
+#include "app/EditorActions.h"
 #include "app/EditorUi.h"
 #include "app/SceneLoader.h"
 #include "app/SettingsBinding.h"
@@ -33,7 +34,10 @@ private:
     enum class FrameResult { Drawn, Skipped, Failed };
     FrameResult frame(uint64_t index, bool last);
     bool switchScene(const std::string& name);
-    Status saveScene(const std::string& path);
+    // Returns how many entities lost a mesh the file format cannot describe.
+    Result<size_t> saveScene(const std::string& path);
+    // Switch, reload, save and shader reload for the editor (the screenshot is taken in frame()).
+    void handleEditorRequests(const EditorRequests& requests);
     void reportTimings() const;
     double simulationTime(uint64_t frameIndex) const;
 
@@ -42,6 +46,7 @@ private:
     RenderSettings mSettings;
     CameraSettings mCameraSettings;
     ParameterRegistry mRegistry;
+    EditorActions mActions{mLog, mRegistry};
     HierarchyContext mScene;
     std::unique_ptr<Window> mWindow;
     std::unique_ptr<EditorUi> mEditor;
@@ -49,11 +54,13 @@ private:
     LoadedScene mLoaded;
     SceneSource mSource;
     CameraController mCamera;
+    std::vector<std::string> mSceneNames; // availableScenes(), re-read after a switch or save
     bool mHeadless = true;
     double mStartSeconds = 0.0;
     double mLastFrameSeconds = 0.0;
     double mFirstFrameSeconds = -1.0;
     std::vector<double> mCpuMs;
+    std::vector<double> mUiMs; // EditorUi::build() per frame
     std::vector<std::array<double, size_t(PassId::Count)>> mGpuMs;
 };
 

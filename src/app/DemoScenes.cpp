@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/DemoScenes.h"
 
+#include "app/ModelInstantiator.h"
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/Primitives.h"
 #include "penumbra/render/RenderContext.h"
@@ -199,13 +200,54 @@ Status buildOrrery(SceneBuilder& b, LoadedScene& out) {
     return {};
 }
 
+// glTF models from the assimp test set side by side on a ground plane, each scaled to ~3 m.
+Status buildModels(SceneBuilder& b, LoadedScene& out, HierarchyContext& scene, RenderContext& render, Log& log) {
+    const std::string dir = "/usr/share/assimp/models/glTF2/";
+    const std::pair<const char*, glm::vec3> models[] = {
+        {"BoxTextured-glTF-Binary/BoxTextured.glb", {-5.0f, 0.0f, 0.0f}},
+        {"2CylinderEngine-glTF-Binary/2CylinderEngine.glb", {0.0f, 0.0f, 0.0f}},
+        {"ClearCoat-glTF/ClearCoatTest.gltf", {5.0f, 0.0f, 0.0f}},
+    };
+    PENUMBRA_TRY(plane, b.mesh(makePlane(30.0f, 16.0f, 2), "ground"));
+    PENUMBRA_TRY(ground, b.material("ground", {0.35f, 0.35f, 0.33f}, 0.1f, 16.0f));
+    b.object("Ground", *plane, *ground, {0, 0, 0});
+    for (const auto& [file, where] : models) {
+        auto m = instantiateModel(dir + file, scene, render, log);
+        if (!m) return Error{m.error().message + " (the models come from the Debian package assimp-testmodels)"};
+        // Keep the model's entities and resources, drop its own camera and sun.
+        scene.destroyEntity(m->camera);
+        scene.destroyEntity(m->sun);
+        // instantiateModel frames the bounding sphere to fill 70% of a 55-degree view.
+        const float radius = m->distance * std::tan(glm::radians(27.5f)) * 0.7f;
+        const float scale = 1.5f / std::max(radius, 1e-4f);
+        Entity place = scene.createEntity(std::string("Model ") + file);
+        scene.add(place, Transform{.position = where + glm::vec3(0.0f, 1.6f, 0.0f) - m->focus * scale,
+                                   .scale = glm::vec3(scale)});
+        out.entities.push_back(place);
+        for (Entity e : m->entities) {
+            if (e == m->camera || e == m->sun || !scene.isAlive(e)) continue;
+            if (!scene.parent(e)) scene.setParent(e, place);
+            out.entities.push_back(e);
+        }
+        out.meshes.insert(out.meshes.end(), m->meshes.begin(), m->meshes.end());
+        out.materials.insert(out.materials.end(), m->materials.begin(), m->materials.end());
+        out.textures.insert(out.textures.end(), m->textures.begin(), m->textures.end());
+    }
+    out.focus = {0.0f, 1.5f, 0.0f};
+    out.distance = 16.0f;
+    out.yawDeg = 15.0f;
+    out.pitchDeg = -18.0f;
+    return {};
+}
+
 } // namespace
 
 std::vector<DemoSceneInfo> demoScenes() {
     return {{"default", "ground plane and primitives casting shadows on each other, sky and sun"},
             {"terrain", "a heightmap grid from a function with spheres above it"},
             {"water", "a Gerstner sea at sunset with floating objects (Fresnel sky reflection, sun glints)"},
-            {"hierarchy", "an orrery: parented transforms animated by per-tick callbacks"}};
+            {"hierarchy", "an orrery: parented transforms animated by per-tick callbacks"},
+            {"models", "glTF models from the assimp test set (BoxTextured, 2CylinderEngine, ClearCoat)"}};
 }
 
 Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,
@@ -218,6 +260,11 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     else if (name == "terrain") s = buildTerrain(b, out);
     else if (name == "water") s = buildWater(b, out, render, water);
     else if (name == "hierarchy") s = buildOrrery(b, out);
+    else if (name == "models") {
+        Log quiet;
+        quiet.setEchoLevel(LogLevel::Error);
+        s = buildModels(b, out, scene, render, quiet);
+    }
     else if (name.find('.') != std::string::npos) {
         s = Error{"--scene: '" + name + "': loading scene and glTF files is not implemented yet; "
                   "use a built-in scene (--list-scenes)"};

@@ -1,11 +1,17 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "app/EditorConsole.h"
+#include "app/EditorHierarchy.h"
+#include "app/EditorInspector.h"
+#include "app/EditorOptions.h"
+#include "app/EditorSceneMenu.h"
+#include "app/EditorScript.h"
+#include "app/EditorState.h"
+#include "app/EditorStats.h"
 #include "penumbra/core/Log.h"
 #include "penumbra/core/ParameterRegistry.h"
-#include "penumbra/hierarchy/HierarchyContext.h"
 #include "penumbra/render/RenderContext.h"
 
-#include <deque>
 #include <string>
 #include <vector>
 
@@ -23,9 +29,10 @@ struct UiFrameInput {
     std::string scenePath; // file the scene came from; empty for built-in scenes
 };
 
-// The ImGui editor: stats, every registered parameter (grouped by key prefix), the log console,
-// the entity hierarchy and the scene switcher. Owns the ImGui context. ImGui 1.86: fixed
-// windows, no docking.
+// The ImGui editor (docs/editor.md): a menu bar and fixed windows (ImGui 1.86: no docking) for
+// stats, rendering options, the hierarchy, the inspector and the console. Owns the ImGui context.
+// Edits go through EditorCommands; what only the application can do (switch, save, reload,
+// screenshot, shader reload) comes back from takeRequests().
 class EditorUi {
 public:
     EditorUi(Log& log, ParameterRegistry& registry, Window* window);
@@ -33,36 +40,41 @@ public:
     EditorUi(const EditorUi&) = delete;
     EditorUi& operator=(const EditorUi&) = delete;
 
-    // Builds the UI for this frame and ends it with ImGui::Render(); the overlay pass draws it.
-    void build(float dt, uint32_t width, uint32_t height, const UiFrameInput& in, HierarchyContext& scene);
-    // Scene the user picked this frame, or empty.
-    std::string takeSceneRequest();
-    // Path the user asked to save the scene to this frame, or empty.
-    std::string takeSaveRequest();
-    void setStatus(std::string status) { mStatus = std::move(status); }
+    // Runs the next scripted action, builds the UI for this frame and ends it with ImGui::Render();
+    // the overlay pass draws it. Call after updateTransforms() and before extractSceneView(), so
+    // that the frame draws what the edits left.
+    void build(float dt, uint32_t width, uint32_t height, const UiFrameInput& in, EditorScene& scene);
+    // This frame's requests; cleared by the call.
+    EditorRequests takeRequests();
+    // A new scene is shown: no selection, no unsaved changes.
+    void sceneLoaded();
+    // The scene was written to its file.
+    void sceneSaved() { mState.dirty = false; }
+    bool dirty() const { return mState.dirty; }
+    Entity selected() const { return mState.selected; }
+    void setStatus(std::string status) { mState.status = std::move(status); }
+    const std::string& status() const { return mState.status; }
+    // Queue actions here; each build() runs one.
+    EditorScript& script() { return mScript; }
+    // Wall time of the last build() in milliseconds.
+    double lastBuildMs() const { return mLastBuildMs; }
     bool visible() const { return mVisible; }
     void toggle() { mVisible = !mVisible; }
 
 private:
-    void statsWindow(const UiFrameInput& in);
-    void optionsWindow(const UiFrameInput& in);
-    void consoleWindow();
-    void hierarchyWindow(HierarchyContext& scene);
-    void hierarchyNode(HierarchyContext& scene, Entity e);
-    bool parameterWidget(const Param& p);
-
     Log& mLog;
     ParameterRegistry& mRegistry;
     Window* mWindow;
     bool mVisible = true;
-    std::string mSceneRequest;
-    std::string mSaveRequest;
-    std::string mStatus;
-    char mSavePath[512] = {};
-    std::string mLastScenePath;
-    int mConsoleLevel = 0;
-    char mConsoleFilter[128] = {};
-    std::deque<float> mFrameTimes;
+    EditorState mState;
+    EditorScript mScript;
+    EditorSceneMenu mMenu;
+    EditorStats mStats;
+    EditorOptions mOptions;
+    EditorHierarchy mHierarchy;
+    EditorInspector mInspector;
+    EditorConsole mConsole;
+    double mLastBuildMs = 0.0;
 };
 
 } // namespace penumbra

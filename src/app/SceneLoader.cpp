@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/SceneLoader.h"
 
+#include "app/ModelInstantiator.h"
+#include "core/Paths.h"
 #include "penumbra/render/RenderContext.h"
 #include "scene/SceneFile.h"
 #include "scene/SceneInstantiator.h"
@@ -21,7 +23,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
     return tail == suffix;
 }
 
-std::string sceneDir() { return std::string(PENUMBRA_RESOURCE_DIR) + "/scenes"; }
+std::string sceneDir() { return resourceDir() + "/scenes"; }
 
 Result<LoadedScene> loadJson(const std::string& path, HierarchyContext& scene, RenderContext& render,
                              ParameterRegistry& registry, Log& log, SceneSource& source) {
@@ -54,8 +56,12 @@ std::vector<std::string> availableScenes() {
 
 Result<LoadedScene> loadScene(const std::string& nameOrPath, HierarchyContext& scene, RenderContext& render,
                               ParameterRegistry& registry, Log& log, SceneSource& source) {
-    if (endsWith(nameOrPath, ".gltf") || endsWith(nameOrPath, ".glb"))
-        return Error{"--scene: '" + nameOrPath + "': glTF models are not wired into the app yet"};
+    if (endsWith(nameOrPath, ".gltf") || endsWith(nameOrPath, ".glb")) {
+        auto model = instantiateModel(nameOrPath, scene, render, log);
+        if (!model) return Error{"--scene: " + model.error().message};
+        source = SceneSource{}; // a model is not saved back as a scene file
+        return model;
+    }
     if (endsWith(nameOrPath, ".json")) return loadJson(nameOrPath, scene, render, registry, log, source);
     const std::string file = sceneDir() + "/" + nameOrPath + ".json";
     std::error_code ec;

@@ -38,7 +38,7 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
 
     r.addBool("water.enabled", &s.water.enabled, "animate the water surface (off: flat)");
     r.addInt("water.waves", &s.water.waveCount, 1, kMaxGerstnerWaves, "number of Gerstner waves summed");
-    r.addFloat("water.steepness", &s.water.steepness, 0.0f, 2.0f, "global steepness scale of every wave");
+    r.addFloat("water.steepness", &s.water.steepness, 0.0f, 4.0f, "global steepness scale of every wave");
     r.addBool("water.clamp", &s.water.clampSteepness, "clamp steepness so the surface never loops (sum Q w A <= 1)");
     r.addColor("water.deepColor", &s.water.deepColor, "body colour along long optical paths");
     r.addColor("water.shallowColor", &s.water.shallowColor, "body colour looking straight down");

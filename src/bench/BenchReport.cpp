@@ -22,11 +22,16 @@ std::string csvField(const std::string& s) {
     return out + "\"";
 }
 
-std::string label(const BenchRow& row) {
+// The settings that differ between rows, as "key=value" with the key's last segment.
+std::string label(const BenchRow& row, const std::vector<BenchRow>& all) {
     std::string s;
-    for (const auto& [k, v] : row.settings) {
-        const std::string shortKey = k.substr(k.find('.') + 1);
-        s += (s.empty() ? "" : " ") + shortKey + "=" + v;
+    for (size_t i = 0; i < row.settings.size(); ++i) {
+        const auto& [k, v] = row.settings[i];
+        const bool varies = std::any_of(all.begin(), all.end(), [&](const BenchRow& o) {
+            return i < o.settings.size() && o.settings[i].second != v;
+        });
+        if (!varies) continue;
+        s += (s.empty() ? "" : " ") + k.substr(k.rfind('.') + 1) + "=" + v;
     }
     return s;
 }
@@ -103,10 +108,11 @@ Status writeBenchChart(const std::string& pngPath, const ChartSpec& chart, const
     const std::string dataPath = pngPath + ".dat", frontPath = pngPath + ".front.dat", scriptPath = pngPath + ".gp";
     {
         std::ofstream data(dataPath), front(frontPath);
-        for (const BenchRow& r : rows)
-            data << xValue(r, chart.xMetric) << ' ' << r.metric(chart.yMetric) << " \"" << label(r) << "\"\n";
+        for (const BenchRow& r : rows) data << xValue(r, chart.xMetric) << ' ' << r.metric(chart.yMetric) << '\n';
+        // Only the Pareto points are labelled: a label on every point is unreadable.
         for (size_t i : paretoFront(rows, chart.xMetric, chart.yMetric))
-            front << xValue(rows[i], chart.xMetric) << ' ' << rows[i].metric(chart.yMetric) << '\n';
+            front << xValue(rows[i], chart.xMetric) << ' ' << rows[i].metric(chart.yMetric) << " \""
+                  << label(rows[i], rows) << "\"\n";
         if (!data || !front) return Error{pngPath + ": cannot write the chart data"};
     }
     std::ofstream gp(scriptPath);
@@ -117,8 +123,8 @@ Status writeBenchChart(const std::string& pngPath, const ChartSpec& chart, const
        << "set grid\nset key top right\n"
        << (chart.logY ? "set logscale y\n" : "")
        << "plot '" << dataPath << "' using 1:2 with points pt 7 ps 1 lc rgb '#3060c0' title 'settings', \\\n"
-       << "     '" << dataPath << "' using 1:2:3 with labels font ',7' offset 0.6,0.6 left notitle, \\\n"
-       << "     '" << frontPath << "' using 1:2 with linespoints lw 2 pt 6 ps 2 lc rgb '#d03020' title 'Pareto front'\n";
+       << "     '" << frontPath << "' using 1:2 with linespoints lw 2 pt 6 ps 2 lc rgb '#d03020' title 'Pareto front', \\\n"
+       << "     '" << frontPath << "' using 1:2:3 with labels font ',8' offset 0.8,0.8 left notitle\n";
     gp.close();
     const std::string cmd = "gnuplot '" + scriptPath + "' 2>&1";
     const int rc = std::system(cmd.c_str());

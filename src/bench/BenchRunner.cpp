@@ -67,9 +67,13 @@ int runOne(Experiment& experiment, const BenchOptions& options, Log& log, Render
         std::fprintf(stderr, "penumbra: %s\n", s.error().message.c_str());
         return kExitFailure;
     }
+    // The chart is a convenience: without gnuplot (GPU machines without Debian packages) the CSV
+    // stands, and the kept .gp script draws the chart later wherever gnuplot exists.
     if (Status s = writeBenchChart(base + ".png", experiment.chart(), render.deviceName(), rows); !s) {
-        std::fprintf(stderr, "penumbra: %s\n", s.error().message.c_str());
-        return kExitFailure;
+        std::fprintf(stderr, "penumbra: chart skipped: %s (run gnuplot on %s.png.gp later)\n", s.error().message.c_str(),
+                     base.c_str());
+        std::printf("wrote %s.csv\n", base.c_str());
+        return kExitSuccess;
     }
     std::printf("wrote %s.csv and %s.png\n", base.c_str(), base.c_str());
     return kExitSuccess;

@@ -5,10 +5,12 @@ namespace penumbra {
 
 std::unique_ptr<Experiment> makeGerstnerExperiment();
 std::unique_ptr<Experiment> makeShadowBiasExperiment();
+std::unique_ptr<Experiment> makeShadowExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
+    out.push_back(makeShadowExperiment());
     out.push_back(makeShadowBiasExperiment());
     out.push_back(makeGerstnerExperiment());
     out.push_back(makeTonemapExperiment());

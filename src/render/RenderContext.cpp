@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "penumbra/render/RenderContext.h"
 
+#include "core/Paths.h"
 #include "penumbra/window/Window.h"
 #include "render/FrameResources.h"
 #include "render/PipelineCache.h"
@@ -79,7 +80,7 @@ Status RenderContext::init() {
     }
     mFrames = std::make_unique<FrameLoop>(*mDevice, *mResources, mSwapchain.get(), extent, framebufferSize);
     mShaders = std::make_unique<ShaderLibrary>(
-        PENUMBRA_SHADER_DIR, mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
+        shaderDir(), mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
     // Compile every built-in shader up front: a broken shader tree is a start-up error, not an abort.
     for (const char* name : {"scene.vert", "scene.frag", "shadow.vert", "fullscreen.vert", "sky.vert", "sky.frag", "post.frag"})
         if (auto s = mShaders->get(name); !s) return s.error();

@@ -4,21 +4,13 @@
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/render/RenderContext.h"
 #include "scene/PrimitiveMesh.h"
+#include "scene/SceneComponents.h"
 #include "scene/SceneNames.h"
 
 #include <unordered_map>
 
 namespace penumbra {
 namespace {
-
-CullMode toCullMode(MaterialCull cull) {
-    switch (cull) {
-    case MaterialCull::None: return CullMode::None;
-    case MaterialCull::Front: return CullMode::Front;
-    case MaterialCull::Back: break;
-    }
-    return CullMode::Back;
-}
 
 std::string resolvePath(const std::string& baseDir, const std::string& path) {
     if (path.empty() || path.front() == '/' || baseDir.empty()) return path;
@@ -35,9 +27,11 @@ public:
 
     Status run() {
         for (size_t i = 0; i < mDesc.materials.size(); ++i) {
-            auto m = material(mDesc.materials[i], "/materials/" + std::to_string(i));
+            TextureHandle albedo;
+            auto m = material(mDesc.materials[i], "/materials/" + std::to_string(i), albedo);
             if (!m) return m.error();
             mMaterials.push_back(*m);
+            mAlbedos.push_back(albedo);
         }
         mCreated.reserve(mDesc.entities.size());
         for (size_t i = 0; i < mDesc.entities.size(); ++i) {
@@ -75,22 +69,13 @@ private:
         return t;
     }
 
-    Result<MaterialHandle> material(const MaterialDescription& m, const std::string& pointer) {
-        MaterialDesc desc;
-        desc.name = m.name;
-        desc.baseColor = glm::vec4(m.baseColor, m.opacity);
-        desc.specularStrength = m.specular;
-        desc.shininess = m.shininess;
-        desc.emissive = m.emissive;
-        desc.cull = toCullMode(m.cull);
-        desc.blend = m.blend == MaterialBlend::Alpha ? BlendMode::Alpha : BlendMode::Opaque;
-        desc.depthWrite = m.blend != MaterialBlend::Alpha; // blended surfaces must not hide what is behind them
+    Result<MaterialHandle> material(const MaterialDescription& m, const std::string& pointer, TextureHandle& albedo) {
         if (!m.albedoTexture.empty()) {
             auto t = texture(m.albedoTexture, pointer + "/albedoTexture");
             if (!t) return t.error();
-            desc.albedoTexture = *t;
+            albedo = *t;
         }
-        auto handle = mRender.createMaterial(desc);
+        auto handle = mRender.createMaterial(gpuMaterialDesc(m, albedo));
         if (!handle) return error(pointer, handle.error().message);
         mOut.materials.push_back(*handle);
         return handle;
@@ -98,7 +83,8 @@ private:
 
     Result<MaterialHandle> defaultMaterial(const std::string& pointer) {
         if (!mDefaultMaterial) {
-            auto m = material(MaterialDescription{.name = "default"}, pointer);
+            TextureHandle none;
+            auto m = material(MaterialDescription{.name = "default"}, pointer, none);
             if (!m) return m;
             mDefaultMaterial = *m;
         }
@@ -125,6 +111,9 @@ private:
         mCreated.push_back(entity);
         mScene.add(entity, Transform{.position = e.position, .rotation = entityRotation(e), .scale = e.scale});
         if (e.parent >= 0) mScene.setParent(entity, mCreated[size_t(e.parent)]);
+        if (e.rotationDegrees)
+            mScene.add(entity, SceneRotationDegrees{.degrees = *e.rotationDegrees, .rotation = entityRotation(e)});
+        if (!e.model.empty()) mScene.add(entity, SceneModel{.path = e.model});
         if (e.primitive) {
             auto m = mesh(*e.primitive, pointer + "/primitive");
             if (!m) return m.error();
@@ -132,6 +121,11 @@ private:
                                        : defaultMaterial(pointer + "/material");
             if (!mat) return mat.error();
             mScene.add(entity, Render{.mesh = *m, .material = *mat, .castShadows = e.castShadows});
+            mScene.add(entity, ScenePrimitive{.desc = *e.primitive});
+            // Entities on the implicit default material get none: they are saved with "material" -1.
+            if (e.material >= 0)
+                mScene.add(entity, SceneMaterial{.desc = mDesc.materials[size_t(e.material)],
+                                                 .albedo = mAlbedos[size_t(e.material)]});
         } else if (!e.model.empty()) {
             mLog.warn("scene", "scene '" + mDesc.name + "': " + pointer + ": model '" + e.model +
                                    "' not loaded (glTF models are not supported here yet); the entity has no mesh");
@@ -158,6 +152,7 @@ private:
     Log& mLog;
     LoadedScene& mOut;
     std::vector<MaterialHandle> mMaterials;
+    std::vector<TextureHandle> mAlbedos; // per entry of mMaterials
     MaterialHandle mDefaultMaterial;
     std::vector<Entity> mCreated;
     std::vector<TextureHandle> mTextures;

@@ -33,6 +33,8 @@ int glfwKey(Key key) {
     case Key::Tab: return GLFW_KEY_TAB;
     case Key::F1: return GLFW_KEY_F1;
     case Key::F2: return GLFW_KEY_F2;
+    case Key::F5: return GLFW_KEY_F5;
+    case Key::F12: return GLFW_KEY_F12;
     case Key::Count: break;
     }
     return GLFW_KEY_UNKNOWN;

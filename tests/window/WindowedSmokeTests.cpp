@@ -128,7 +128,8 @@ protected:
                             .deviceName = mRender->deviceName(),
                             .currentScene = mLoaded.name};
             for (const auto& s : demoScenes()) in.scenes.emplace_back(s.name);
-            mEditor->build(float(kDt), mRender->targetWidth(), mRender->targetHeight(), in, mScene);
+            EditorScene target{mScene, *mRender, mLoaded};
+            mEditor->build(float(kDt), mRender->targetWidth(), mRender->targetHeight(), in, target);
         }
         return mRender->renderFrame(view, mSettings, capture);
     }

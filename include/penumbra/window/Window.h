@@ -10,7 +10,7 @@
 
 namespace penumbra {
 
-enum class Key : uint8_t { W, A, S, D, Q, E, LeftShift, Space, Escape, Tab, F1, F2, Count };
+enum class Key : uint8_t { W, A, S, D, Q, E, LeftShift, Space, Escape, Tab, F1, F2, F5, F12, Count };
 enum class MouseButton : uint8_t { Left, Right, Middle, Count };
 
 struct WindowConfig {
@@ -21,6 +21,7 @@ struct WindowConfig {
 
 // A GLFW window with its input state. All of GLFW (except the Vulkan surface glue) lives in
 // Window.cpp. One per process: GLFW itself is process-global; main thread only.
+// penumbra-headless links WindowHeadless.cpp instead: create() fails, displayAvailable() is false.
 class Window {
 public:
     // Fails when there is no display or GLFW cannot start.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // shadow-bias: constant x slope-scaled x normal-offset bias at sun elevations 5..90 degrees ->
 // acne rate (ground the analytic reference says is lit but the shadow map darkens) against the
-// peter-panning gap (world distance from a box's footprint over which its contact shadow leaks).
+// peter-panning gap (how far from a box's footprint its GPU shadow starts: the distance of the
+// nearest ground point that both the reference and the GPU shadow).
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
 #include "bench/experiments/AnalyticScene.h"
@@ -17,7 +18,7 @@ namespace {
 
 constexpr float kBoxHalf = 1.0f;
 constexpr float kSunAzimuthDeg = 30.0f;
-// Leaks further than this from the footprint are the filtered shadow tip, not peter-panning.
+// A shadow that starts further than this from the footprint counts as fully detached.
 constexpr float kContactZone = 1.5f;
 
 class ShadowBiasExperiment final : public Experiment {
@@ -78,8 +79,8 @@ public:
         const ImageF& hdr = c.render().capturedHdr();
         const glm::mat4 inv = glm::inverse(view.proj * view.view);
         const glm::vec3 boxMin{-kBoxHalf, 0.0f, -kBoxHalf}, boxMax{kBoxHalf, 2.0f * kBoxHalf, kBoxHalf};
-        uint64_t lit = 0, acne = 0;
-        double gap = 0.0;
+        uint64_t lit = 0, acne = 0, visibleShadow = 0;
+        double gap = kContactZone;
         for (uint32_t y = 0; y < hdr.height; ++y)
             for (uint32_t x = 0; x < hdr.width; ++x) {
                 const BenchRay ray = pixelRay(inv, x, y, hdr.width, hdr.height);
@@ -94,12 +95,16 @@ public:
                 if (!shadowed) {
                     lit++;
                     acne += gpuLit ? 0 : 1;
-                } else if (gpuLit) {
-                    const float dx = std::max(std::abs(p.x) - kBoxHalf, 0.0f), dz = std::max(std::abs(p.z) - kBoxHalf, 0.0f);
-                    const float d = std::sqrt(dx * dx + dz * dz);
-                    if (d < kContactZone) gap = std::max(gap, double(d));
+                } else {
+                    visibleShadow++;
+                    if (!gpuLit) {
+                        const float dx = std::max(std::abs(p.x) - kBoxHalf, 0.0f), dz = std::max(std::abs(p.z) - kBoxHalf, 0.0f);
+                        gap = std::min(gap, double(std::sqrt(dx * dx + dz * dz)));
+                    }
                 }
             }
+        // An overhead sun hides the whole shadow under the box: nothing to measure, no gap.
+        if (visibleShadow == 0) gap = 0.0;
         row.metrics = {{"acne_rate", lit ? double(acne) / double(lit) : 0.0}, {"peter_panning_gap_m", gap}};
         return {};
     }

@@ -10,6 +10,7 @@ namespace penumbra {
 class Window;
 
 // The glue between the GLFW window and Vulkan: the only render file that includes GLFW.
+// penumbra-headless links SurfaceHeadless.cpp instead (no extensions, no surface).
 std::vector<std::string> surfaceInstanceExtensions();
 VkSurfaceKHR createWindowSurface(VkInstance instance, Window& window);
 

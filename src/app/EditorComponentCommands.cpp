@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: MIT
+// EditorCommands: the changes that create or destroy GPU meshes and materials.
+#include "app/EditorCommands.h"
+
+#include "penumbra/hierarchy/Components.h"
+#include "penumbra/render/RenderContext.h"
+#include "scene/PrimitiveMesh.h"
+#include "scene/SceneComponents.h"
+#include "scene/SceneEntityParser.h"
+#include "scene/SceneNames.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace penumbra {
+namespace {
+
+bool within(float v, float lo, float hi) { return v >= lo && v <= hi; } // false for NaN
+
+// What makes a description unsavable (the scene parser's ranges), or empty.
+std::string materialProblem(const MaterialDescription& m) {
+    for (int i = 0; i < 3; ++i)
+        if (!within(m.baseColor[i], 0.0f, 1.0e4f)) return "baseColor components must be in [0, 10000]";
+    if (!within(m.opacity, 0.0f, 1.0f)) return "opacity must be in [0, 1]";
+    if (!within(m.specular, 0.0f, 100.0f)) return "specular must be in [0, 100]";
+    if (!within(m.shininess, 1.0f, 4096.0f)) return "shininess must be in [1, 4096]";
+    if (!within(m.emissive, 0.0f, 1.0e4f)) return "emissive must be in [0, 10000]";
+    return {};
+}
+
+std::string primitiveProblem(const PrimitiveDescription& p) {
+    const float maxSize = float(kMaxPrimitiveSize);
+    const auto size = [&](float v) { return v > 0.0f && v <= maxSize; };
+    switch (p.kind) {
+    case PrimitiveKind::Cube: return size(p.size) ? "" : "size must be in (0, 10^6]";
+    case PrimitiveKind::Sphere:
+        if (!size(p.radius)) return "radius must be in (0, 10^6]";
+        if (p.segments < 3 || p.segments > kMaxSphereSegments || p.rings < 2 || p.rings > kMaxSphereRings)
+            return "segments must be in [3, 1024] and rings in [2, 1024]";
+        return {};
+    case PrimitiveKind::Plane:
+        if (!size(p.sizeX) || !size(p.sizeZ)) return "sizes must be in (0, 10^6]";
+        return p.subdivisions >= 1 && p.subdivisions <= kMaxPlaneSubdivisions ? ""
+                                                                              : "subdivisions must be in [1, 1024]";
+    case PrimitiveKind::Quad: return size(p.sizeX) && size(p.sizeY) ? "" : "sizes must be in (0, 10^6]";
+    case PrimitiveKind::Heightmap:
+        if (!size(p.sizeX) || !size(p.sizeZ)) return "sizes must be in (0, 10^6]";
+        if (p.cellsX < 1 || p.cellsX > kMaxHeightmapCells || p.cellsZ < 1 || p.cellsZ > kMaxHeightmapCells)
+            return "cells must be in [1, 2048]";
+        return std::isfinite(p.heightScale) ? "" : "heightScale must be finite";
+    }
+    return {};
+}
+
+} // namespace
+
+Result<MaterialHandle> EditorCommands::newMaterial(const MaterialDescription& material, TextureHandle albedo) {
+    auto handle = mScene.render.createMaterial(gpuMaterialDesc(material, albedo));
+    if (!handle) {
+        mState.status = "material '" + material.name + "': " + handle.error().message;
+        return Error{mState.status};
+    }
+    return handle;
+}
+
+Result<MeshHandle> EditorCommands::newMesh(const PrimitiveDescription& primitive) {
+    auto mesh = mScene.render.createMesh(buildPrimitiveMesh(primitive),
+                                         std::string(kPrimitiveKindNames[size_t(primitive.kind)]));
+    if (!mesh) {
+        mState.status = "mesh: " + mesh.error().message;
+        return Error{mState.status};
+    }
+    mScene.loaded.meshes.push_back(*mesh);
+    return mesh;
+}
+
+Status EditorCommands::addShape(Entity e, const PrimitiveDescription& primitive, const std::string& materialName) {
+    auto mesh = newMesh(primitive);
+    if (!mesh) return mesh.error();
+    const MaterialDescription material{.name = materialName};
+    auto handle = newMaterial(material, {});
+    if (!handle) {
+        releaseMeshIfUnused(*mesh);
+        return handle.error();
+    }
+    mScene.loaded.materials.push_back(*handle);
+    mScene.hierarchy.add(e, Render{.mesh = *mesh, .material = *handle});
+    mScene.hierarchy.add(e, ScenePrimitive{.desc = primitive});
+    mScene.hierarchy.add(e, SceneMaterial{.desc = material});
+    return {};
+}
+
+void EditorCommands::releaseMeshIfUnused(MeshHandle mesh) {
+    bool used = false;
+    mScene.hierarchy.each<Render>([&](Entity, Render& r) { used = used || r.mesh == mesh; });
+    if (used) return;
+    auto& meshes = mScene.loaded.meshes;
+    if (const auto it = std::find(meshes.begin(), meshes.end(), mesh); it != meshes.end()) {
+        meshes.erase(it);
+        mScene.render.destroy(mesh);
+    }
+}
+
+size_t EditorCommands::materialUsers(Entity e) const {
+    const Render* own = mScene.hierarchy.get<Render>(e);
+    if (!own) return 0;
+    const MaterialHandle material = own->material;
+    size_t users = 0;
+    mScene.hierarchy.each<Render>([&](Entity, Render& r) { users += r.material == material ? 1 : 0; });
+    return users;
+}
+
+Status EditorCommands::setMaterial(Entity e, const MaterialDescription& material) {
+    if (!editable(e, "material")) return Error{mState.status};
+    const Render* own = mScene.hierarchy.get<Render>(e);
+    if (!own) {
+        refuse("material: the entity has no Render");
+        return Error{mState.status};
+    }
+    if (const std::string problem = materialProblem(material); !problem.empty()) {
+        refuse("material: " + problem);
+        return Error{mState.status};
+    }
+    const MaterialHandle old = own->material;
+    const SceneMaterial* current = mScene.hierarchy.get<SceneMaterial>(e);
+    // A changed texture path is not loaded here; the texture stays the one already loaded.
+    const TextureHandle albedo = current ? current->albedo : TextureHandle{};
+    auto handle = newMaterial(material, albedo);
+    if (!handle) return handle.error();
+    std::vector<Entity> users;
+    mScene.hierarchy.each<Render>([&](Entity user, Render& r) {
+        if (r.material != old) return;
+        r.material = *handle;
+        users.push_back(user);
+    });
+    for (Entity user : users) mScene.hierarchy.add(user, SceneMaterial{.desc = material, .albedo = albedo});
+    // The new material takes the old one's place, so saving keeps the material order.
+    auto& materials = mScene.loaded.materials;
+    if (const auto it = std::find(materials.begin(), materials.end(), old); it != materials.end()) {
+        *it = *handle;
+        mScene.render.destroy(old);
+    } else {
+        materials.push_back(*handle);
+    }
+    markDirty();
+    return {};
+}
+
+Status EditorCommands::separateMaterial(Entity e) {
+    if (!editable(e, "material")) return Error{mState.status};
+    Render* own = mScene.hierarchy.get<Render>(e);
+    if (!own) {
+        refuse("material: the entity has no Render");
+        return Error{mState.status};
+    }
+    const SceneMaterial* current = mScene.hierarchy.get<SceneMaterial>(e);
+    const SceneMaterial copy = current ? *current : SceneMaterial{.desc = MaterialDescription{.name = "default"}};
+    auto handle = newMaterial(copy.desc, copy.albedo);
+    if (!handle) return handle.error();
+    mScene.loaded.materials.push_back(*handle);
+    mScene.hierarchy.get<Render>(e)->material = *handle;
+    mScene.hierarchy.add(e, copy);
+    markDirty();
+    return {};
+}
+
+Status EditorCommands::setPrimitive(Entity e, const PrimitiveDescription& primitive) {
+    if (!editable(e, "primitive")) return Error{mState.status};
+    if (!mScene.hierarchy.has<Render>(e)) {
+        refuse("primitive: the entity has no Render");
+        return Error{mState.status};
+    }
+    if (const std::string problem = primitiveProblem(primitive); !problem.empty()) {
+        refuse("primitive: " + problem);
+        return Error{mState.status};
+    }
+    auto mesh = newMesh(primitive);
+    if (!mesh) return mesh.error();
+    Render* r = mScene.hierarchy.get<Render>(e);
+    const MeshHandle old = r->mesh;
+    r->mesh = *mesh;
+    mScene.hierarchy.add(e, ScenePrimitive{.desc = primitive});
+    releaseMeshIfUnused(old);
+    markDirty();
+    return {};
+}
+
+Status EditorCommands::addComponent(Entity e, EditorComponent component) {
+    if (!editable(e, "add component")) return Error{mState.status};
+    HierarchyContext& h = mScene.hierarchy;
+    switch (component) {
+    case EditorComponent::Transform:
+        if (!h.has<Transform>(e)) h.add(e, Transform{});
+        break;
+    case EditorComponent::Render:
+        if (h.has<Render>(e)) break;
+        if (Status s = addShape(e, PrimitiveDescription{}, std::string(h.name(e))); !s) return s;
+        break;
+    // Scene files have no lights or cameras: these are not saved, so they leave the scene clean.
+    case EditorComponent::Light:
+        if (!h.has<Light>(e)) h.add(e, Light{.type = LightType::Point});
+        return {};
+    case EditorComponent::Camera:
+        if (!h.has<Camera>(e)) h.add(e, Camera{});
+        return {};
+    }
+    markDirty();
+    return {};
+}
+
+bool EditorCommands::removeComponent(Entity e, EditorComponent component) {
+    if (!editable(e, "remove component")) return false;
+    if (sceneOwned(e)) return refuse("remove component: the scene's camera and sun keep theirs");
+    HierarchyContext& h = mScene.hierarchy;
+    switch (component) {
+    case EditorComponent::Transform:
+        h.remove<Transform>(e);
+        h.remove<SceneRotationDegrees>(e);
+        break;
+    case EditorComponent::Render:
+        if (const Render* r = h.get<Render>(e)) {
+            const MeshHandle mesh = r->mesh;
+            h.remove<Render>(e);
+            h.remove<ScenePrimitive>(e);
+            h.remove<SceneMaterial>(e);
+            releaseMeshIfUnused(mesh);
+        }
+        break;
+    case EditorComponent::Light: h.remove<Light>(e); return true;
+    case EditorComponent::Camera: h.remove<Camera>(e); return true;
+    }
+    markDirty();
+    return true;
+}
+
+} // namespace penumbra

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "penumbra/core/ResourceHandles.h"
+#include "penumbra/core/SceneDescription.h"
+#include "penumbra/render/Material.h"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <string>
+
+namespace penumbra {
+
+// ECS components that remember what a scene file said about an entity, so that the live
+// hierarchy can be written back (scene/SceneCapture.h). The renderer never reads them.
+
+// The primitive the entity's Render::mesh was built from.
+struct ScenePrimitive {
+    PrimitiveDescription desc;
+};
+
+// The description behind Render::material. Every entity whose Render::material is the same
+// handle holds an equal SceneMaterial; `albedo` is the texture loaded for desc.albedoTexture.
+struct SceneMaterial {
+    MaterialDescription desc;
+    TextureHandle albedo;
+};
+
+// The glTF model path the entity names (loaded or not).
+struct SceneModel {
+    std::string path;
+};
+
+// Euler XYZ degrees as the user wrote them; valid only while Transform::rotation equals
+// `rotation` exactly, so an edit by anything else makes the quaternion authoritative again.
+struct SceneRotationDegrees {
+    glm::vec3 degrees{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+// The GPU material description for a scene material.
+MaterialDesc gpuMaterialDesc(const MaterialDescription& material, TextureHandle albedo);
+
+} // namespace penumbra
