@@ -87,7 +87,7 @@ bool App::switchScene(const std::string& name) {
     mSettings = RenderSettings{};
     mCameraSettings = CameraSettings{};
     SceneSource source;
-    auto loaded = loadScene(name, mScene, *mRender, mRegistry, mLog, source);
+    auto loaded = loadScene(name, mScene, *mRender, mRegistry, mLog, source, &mSettings.water);
     if (!loaded) {
         mSettings = previousSettings;
         mCameraSettings = previousCamera;

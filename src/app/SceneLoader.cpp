@@ -55,7 +55,7 @@ std::vector<std::string> availableScenes() {
 }
 
 Result<LoadedScene> loadScene(const std::string& nameOrPath, HierarchyContext& scene, RenderContext& render,
-                              ParameterRegistry& registry, Log& log, SceneSource& source) {
+                              ParameterRegistry& registry, Log& log, SceneSource& source, const WaterSettings* water) {
     if (endsWith(nameOrPath, ".gltf") || endsWith(nameOrPath, ".glb")) {
         auto model = instantiateModel(nameOrPath, scene, render, log);
         if (!model) return Error{"--scene: " + model.error().message};
@@ -67,7 +67,7 @@ Result<LoadedScene> loadScene(const std::string& nameOrPath, HierarchyContext& s
     std::error_code ec;
     if (nameOrPath.find('/') == std::string::npos && fs::is_regular_file(file, ec))
         return loadJson(file, scene, render, registry, log, source);
-    auto built = buildDemoScene(nameOrPath, scene, render);
+    auto built = buildDemoScene(nameOrPath, scene, render, water);
     if (!built) {
         std::string names;
         for (const auto& n : availableScenes()) names += (names.empty() ? "" : ", ") + n;

@@ -20,10 +20,10 @@ struct SceneSource {
 };
 
 // Opens `nameOrPath`: a .json scene file, a scene name from resources/scenes/, or a built-in
-// C++ scene. Scene settings are applied through the registry (all or none). On failure nothing
+// C++ scene. `water` is the live water state floating objects of built-in scenes follow. Scene settings are applied through the registry (all or none). On failure nothing
 // changes: neither the hierarchy, the GPU resources, nor the settings.
 Result<LoadedScene> loadScene(const std::string& nameOrPath, HierarchyContext& scene, RenderContext& render,
-                              ParameterRegistry& registry, Log& log, SceneSource& source);
+                              ParameterRegistry& registry, Log& log, SceneSource& source, const WaterSettings* water = nullptr);
 
 // Names of resources/scenes/*.json and of the built-in scenes, without duplicates.
 std::vector<std::string> availableScenes();
