@@ -43,16 +43,6 @@ public:
         mOut.entities.push_back(e);
         return e;
     }
-    void cameraAndSun() {
-        mOut.camera = mScene.createEntity("Camera");
-        mScene.add(mOut.camera, Transform{});
-        mScene.add(mOut.camera, Camera{});
-        mOut.entities.push_back(mOut.camera);
-        mOut.sun = mScene.createEntity("Sun");
-        mScene.add(mOut.sun, Transform{});
-        mScene.add(mOut.sun, Light{.type = LightType::Directional});
-        mOut.entities.push_back(mOut.sun);
-    }
 
     HierarchyContext& scene() { return mScene; }
 
@@ -277,7 +267,7 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
         releaseScene(out, scene, render);
         return s.error();
     }
-    b.cameraAndSun();
+    addCameraAndSun(scene, out);
     return out;
 }
 
@@ -287,6 +277,17 @@ void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& r
     for (TextureHandle t : loaded.textures) render.destroy(t);
     for (MeshHandle m : loaded.meshes) render.destroy(m);
     loaded = LoadedScene{};
+}
+
+void addCameraAndSun(HierarchyContext& scene, LoadedScene& out) {
+    out.camera = scene.createEntity("Camera");
+    scene.add(out.camera, Transform{});
+    scene.add(out.camera, Camera{});
+    out.entities.push_back(out.camera);
+    out.sun = scene.createEntity("Sun");
+    scene.add(out.sun, Transform{});
+    scene.add(out.sun, Light{.type = LightType::Directional});
+    out.entities.push_back(out.sun);
 }
 
 void aimSun(HierarchyContext& scene, Entity sun, glm::vec3 toSun, glm::vec3 color, float intensity) {

@@ -40,6 +40,9 @@ struct LoadedScene {
 Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,
                                    const WaterSettings* water = nullptr);
 void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& render);
+// Adds the scene's "Camera" and "Sun" entities (transforms filled in later by the camera
+// controller and aimSun()).
+void addCameraAndSun(HierarchyContext& scene, LoadedScene& loaded);
 // Points the sun entity at the given direction (toward the sun) with the given light values.
 void aimSun(HierarchyContext& scene, Entity sun, glm::vec3 toSun, glm::vec3 color, float intensity);
 

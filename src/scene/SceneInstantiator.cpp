@@ -37,7 +37,7 @@ public:
         for (size_t i = 0; i < mDesc.entities.size(); ++i) {
             if (Status s = entity(mDesc.entities[i], i); !s) return s;
         }
-        cameraAndSun();
+        addCameraAndSun(mScene, mOut);
         mOut.name = mDesc.name;
         mOut.focus = mDesc.camera.focus;
         mOut.distance = mDesc.camera.distance;
@@ -133,17 +133,6 @@ private:
         return {};
     }
 
-    // As DemoScenes' cameraAndSun(): aimSun() and the camera controller fill these in.
-    void cameraAndSun() {
-        mOut.camera = mScene.createEntity("Camera");
-        mScene.add(mOut.camera, Transform{});
-        mScene.add(mOut.camera, Camera{});
-        mOut.entities.push_back(mOut.camera);
-        mOut.sun = mScene.createEntity("Sun");
-        mScene.add(mOut.sun, Transform{});
-        mScene.add(mOut.sun, Light{.type = LightType::Directional});
-        mOut.entities.push_back(mOut.sun);
-    }
 
     const SceneDescription& mDesc;
     const std::string& mBaseDir;
