@@ -29,6 +29,7 @@ void main() {
     else if (view == PENUMBRA_DEBUG_ALBEDO) color = albedo;
     else if (view == PENUMBRA_DEBUG_DEPTH) color = vec3(pow(gl_FragCoord.z, 64.0));
     else if (view == PENUMBRA_DEBUG_SHADOW_FACTOR) color = vec3(shadow);
+    else if (view == PENUMBRA_DEBUG_SHADOW_MAP) color = shadowMapDebug();
     else if (view == PENUMBRA_DEBUG_LIGHT_SPACE) {
         vec4 ls = frame.lightViewProj * vec4(inWorldPos, 1.0);
         color = vec3(ls.xy * 0.5 + 0.5, ls.z);

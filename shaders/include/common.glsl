@@ -6,6 +6,8 @@
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = 2) uniform samplerCube skyCube;
+layout(set = 0, binding = 5) uniform sampler2D shadowMapDepth;
+
 
 // Radiance seen along a world direction: the gradient cubemap, a glow around the sun and its disc.
 vec3 skyRadiance(vec3 dir) {

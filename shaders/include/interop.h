@@ -21,6 +21,7 @@ using mat4 = glm::mat4;
 #define PENUMBRA_DEBUG_DEPTH 3
 #define PENUMBRA_DEBUG_SHADOW_FACTOR 4
 #define PENUMBRA_DEBUG_LIGHT_SPACE 5
+#define PENUMBRA_DEBUG_SHADOW_MAP 6
 
 // Tone mappers (PostPush.params.y).
 #define PENUMBRA_TONEMAP_ACES 0
@@ -43,7 +44,7 @@ struct FrameUniforms {
     vec4 shadowBias;      // x = constant bias, y = slope-scaled bias (both light-space depth), z = max slope factor
     vec4 skyParams;       // x = cos(sun disc angular radius), y = disc radiance scale, z = glow strength, w = glow exponent
     vec4 skyHorizon;      // rgb horizon colour scale, w unused
-    ivec4 debug;          // x = debug view
+    ivec4 debug;          // x = debug view, y/z = target width/height in pixels
 };
 
 #define PENUMBRA_MAX_WAVES 64

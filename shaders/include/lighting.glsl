@@ -47,6 +47,12 @@ float shadowFactor(vec3 worldPos, vec3 n) {
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
+// Fragment stages only. Debug view: the shadow map itself stretched over the screen (near = dark, far = bright).
+vec3 shadowMapDebug() {
+    vec2 uv = gl_FragCoord.xy / vec2(frame.debug.yz);
+    return vec3(pow(texture(shadowMapDepth, uv).r, 4.0));
+}
+
 // Blinn-Phong: ambient + shadowed sun (diffuse + specular). l points toward the sun, v toward
 // the viewer; all vectors unit length.
 vec3 blinnPhong(vec3 n, vec3 l, vec3 v, vec3 albedo, float specularStrength, float shininess, float shadow) {

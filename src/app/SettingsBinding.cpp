@@ -27,7 +27,7 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("post.saturation", &s.post.saturation, 0.0f, 4.0f, "HSV grading: saturation scale");
     r.addFloat("post.value", &s.post.value, 0.0f, 4.0f, "HSV grading: value (brightness) scale");
     r.addBool("debug.nanView", &s.post.nanView, "mark NaN (magenta), Inf (cyan) and clipped (red) pixels");
-    r.addEnum("debug.view", &s.debugView, {"none", "normals", "albedo", "depth", "shadow", "lightspace"},
+    r.addEnum("debug.view", &s.debugView, {"none", "normals", "albedo", "depth", "shadow", "lightspace", "shadowmap"},
               "debug view of the scene pass");
 
     r.addBool("sky.enabled", &s.sky.enabled, "draw the sky");

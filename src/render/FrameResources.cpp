@@ -21,6 +21,7 @@ const std::vector<BindingDesc> kFrameBindings{
     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+    {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}, // the shadow map's raw depth
 };
 constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write
 constexpr uint32_t kSkyFaceSize = 32;
@@ -125,9 +126,11 @@ std::vector<glm::vec4> FrameResources::capturedPositions(size_t count) const {
     return std::vector<glm::vec4>(p, p + count);
 }
 
-void FrameResources::setShadowMap(VkImageView view, VkSampler sampler) {
-    for (PerFrame& f : mFrames)
-        writeImage(mDevice, f.set, 1, view, sampler, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+void FrameResources::setShadowMap(VkImageView view, VkSampler compareSampler, VkSampler rawSampler) {
+    for (PerFrame& f : mFrames) {
+        writeImage(mDevice, f.set, 1, view, compareSampler, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+        writeImage(mDevice, f.set, 5, view, rawSampler, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+    }
 }
 
 } // namespace penumbra

@@ -32,8 +32,9 @@ public:
     void* waterUniforms(uint32_t frame) const { return mFrames[frame].water.mapped(); }
     // What capture shaders (water_capture.vert) wrote; read only after the frame completed.
     std::vector<glm::vec4> capturedPositions(size_t count) const;
-    // Points binding 1 of every frame set at the shadow map. Only while no frame is in flight.
-    void setShadowMap(VkImageView view, VkSampler sampler);
+    // Points bindings 1 (comparison sampler) and 5 (raw depth, for the debug view) of every frame
+    // set at the shadow map. Only while no frame is in flight.
+    void setShadowMap(VkImageView view, VkSampler compareSampler, VkSampler rawSampler);
 
 private:
     struct PerFrame {

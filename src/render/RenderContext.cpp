@@ -209,7 +209,7 @@ uint64_t shadowKey(const SceneView& view, const glm::mat4& lightViewProj, uint32
 }
 
 gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, const ShadowPass::LightFit& light,
-                                uint32_t shadowResolution, bool shadowsOn) {
+                                uint32_t shadowResolution, bool shadowsOn, VkExtent2D extent) {
     gpu::FrameUniforms u{};
     u.view = view.view;
     u.proj = view.proj;
@@ -228,7 +228,7 @@ gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, 
     u.skyParams = {std::cos(glm::radians(s.sky.sunDiscDegrees)), s.sky.sunDiscScale, s.sky.glowStrength,
                    s.sky.glowExponent};
     u.skyHorizon = {1.0f, 1.0f, 1.0f, 0.0f};
-    u.debug = {s.debugView, 0, 0, 0};
+    u.debug = {s.debugView, int(extent.width), int(extent.height), 0};
     return u;
 }
 
@@ -270,7 +270,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     const bool hasCasters = std::any_of(view.draws.begin(), view.draws.end(), [](const DrawItem& d) { return d.castShadows; });
     const bool shadowsOn = settings.shadow.enabled && hasCasters;
     const ShadowPass::LightFit light = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
-    const gpu::FrameUniforms uniforms = makeUniforms(view, settings, light, shadowRes, shadowsOn);
+    const gpu::FrameUniforms uniforms = makeUniforms(view, settings, light, shadowRes, shadowsOn, frame->target.extent);
     std::memcpy(mFrameResources->uniforms(frame->index), &uniforms, sizeof(uniforms));
     const gpu::WaterUniforms water = makeWaterUniforms(settings.water);
     std::memcpy(mFrameResources->waterUniforms(frame->index), &water, sizeof(water));

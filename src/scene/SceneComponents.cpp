@@ -24,7 +24,9 @@ MaterialDesc gpuMaterialDesc(const MaterialDescription& m, TextureHandle albedo)
     desc.emissive = m.emissive;
     desc.cull = toCullMode(m.cull);
     desc.blend = m.blend == MaterialBlend::Alpha ? BlendMode::Alpha : BlendMode::Opaque;
-    desc.depthWrite = m.blend != MaterialBlend::Alpha; // blended surfaces must not hide what is behind them
+    // Blended surfaces keep writing depth: the sky is drawn after the scene's draws and would
+    // otherwise paint over them (draws are not sorted back to front yet).
+    desc.depthWrite = true;
     desc.albedoTexture = albedo;
     return desc;
 }

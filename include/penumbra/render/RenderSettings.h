@@ -9,7 +9,7 @@
 namespace penumbra {
 
 enum class ToneMapper : int { Aces = 0, Reinhard = 1, None = 2, Hable = 3, Neutral = 4 };
-enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace };
+enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace, ShadowMap };
 
 struct SunSettings {
     float azimuthDeg = 120.0f;  // 0 = toward +Z, 90 = toward +X

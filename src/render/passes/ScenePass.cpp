@@ -58,7 +58,7 @@ void ScenePass::resize(VkExtent2D extent) {
 
 void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings, bool shadowsOn,
                        ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls) {
-    const SceneConstants constants{.debugView = uint32_t(std::clamp(settings.debugView, 0, 5)),
+    const SceneConstants constants{.debugView = uint32_t(std::clamp(settings.debugView, 0, 6)),
                                    .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 3)),
                                    .shadows = shadowsOn ? 1u : 0u};
     transitionImage(cmd, mHdr, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,

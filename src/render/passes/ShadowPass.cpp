@@ -25,6 +25,8 @@ ShadowPass::ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCa
                               .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER,
                               .compare = true},
                              "penumbra.sampler.shadow");
+    mRawSampler = createSampler(device, {.filter = VK_FILTER_NEAREST, .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE},
+                                "penumbra.sampler.shadowRaw");
     PipelineKey key{.vertexShader = "shadow.vert",
                     .vertexInput = VertexInput::PositionOnly,
                     .cullMode = VK_CULL_MODE_NONE,
@@ -40,6 +42,7 @@ ShadowPass::ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCa
 ShadowPass::~ShadowPass() {
     mResources.destroyNow(mMap);
     vkDestroySampler(mDevice.device(), mSampler, nullptr);
+    vkDestroySampler(mDevice.device(), mRawSampler, nullptr);
 }
 
 void ShadowPass::createMap(uint32_t resolution) {
@@ -53,7 +56,7 @@ void ShadowPass::createMap(uint32_t resolution) {
                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     });
-    mFrame.setShadowMap(mMap.view, mSampler);
+    mFrame.setShadowMap(mMap.view, mSampler, mRawSampler);
 }
 
 void ShadowPass::resize(uint32_t resolution) {

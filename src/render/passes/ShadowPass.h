@@ -47,6 +47,7 @@ private:
     FrameResources& mFrame;
     GpuImage mMap;
     VkSampler mSampler = VK_NULL_HANDLE;
+    VkSampler mRawSampler = VK_NULL_HANDLE;
     uint32_t mPipeline = 0;
 };
 
