@@ -40,8 +40,7 @@ int main(int argc, char** argv) {
                            .height = options->height,
                            .device = options->device,
                            .quick = options->quick,
-                           .validation = options->validation,
-                           .saveProfile = options->saveProfile};
+                           .validation = options->validation};
         if (bench.quick) {
             bench.warmupFrames = 2;
             bench.measuredFrames = 5;

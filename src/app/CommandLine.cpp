@@ -32,7 +32,6 @@ enum class Flag {
     Bench,
     Out,
     Quick,
-    SaveProfile,
     Help,
 };
 
@@ -61,7 +60,6 @@ constexpr std::array kFlags = {
     FlagInfo{Flag::Bench, "--bench", "EXPERIMENT", true, "run a speed-against-accuracy sweep (--bench list names them)"},
     FlagInfo{Flag::Out, "--out", "DIR", true, "folder for --bench results: EXPERIMENT.csv and EXPERIMENT.png"},
     FlagInfo{Flag::Quick, "--quick", "", false, "--bench: a small subset of the sweep (seconds, for smoke tests)"},
-    FlagInfo{Flag::SaveProfile, "--save-profile", "", false, "--bench: store the results in this device's profile"},
     FlagInfo{Flag::Help, "--help", "", false, "print this help and exit (also -h)"},
 };
 
@@ -231,7 +229,6 @@ Status apply(const FlagInfo& info, std::string_view value, CommandLineOptions& o
     case Flag::Bench: options.bench = std::string(value); break;
     case Flag::Out: options.out = std::string(value); break;
     case Flag::Quick: options.quick = true; break;
-    case Flag::SaveProfile: options.saveProfile = true; break;
     case Flag::Help: options.help = true; break;
     }
     return Status::success();

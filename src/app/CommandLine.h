@@ -36,7 +36,6 @@ struct CommandLineOptions {
     std::string bench; // experiment name, "list" or "all"; empty: no bench
     std::string out = "out/bench";
     bool quick = false;
-    bool saveProfile = false;
 };
 
 // argv[0] is the program. Accepts "--flag value" and "--flag=value"; "-h" means --help.

@@ -32,7 +32,6 @@ struct BenchOptions {
     std::string device;
     bool quick = false;
     bool validation = false;
-    bool saveProfile = false;
     int warmupFrames = 5;
     int measuredFrames = 30;
 };
