@@ -34,7 +34,12 @@ public:
                                                      : std::vector<std::string>{"0", "0.5", "1", "1.5", "2", "3"};
         for (int n : counts)
             for (const auto& s : steep)
-                out.push_back({{"water.waves", std::to_string(n)}, {"water.steepness", s}, {"water.clamp", "false"}});
+                out.push_back({{"water.waves", std::to_string(n)}, {"water.steepness", s}, {"water.clamp", "false"},
+                               {"x.grid", std::to_string(kGridCells)}});
+        // Cost against vertex count at the default four waves.
+        for (uint32_t cells : quick ? std::vector<uint32_t>{63} : std::vector<uint32_t>{31, 63, 127})
+            out.push_back({{"water.waves", "4"}, {"water.steepness", "0.6"}, {"water.clamp", "true"},
+                           {"x.grid", std::to_string(cells)}});
         return out;
     }
     Status setUp(BenchContext& c) override {
@@ -66,6 +71,17 @@ public:
     }
     Status run(BenchContext& c, BenchRow& row) override {
         const WaterSettings& water = c.settings().water;
+        const auto cells = uint32_t(c.caseFloat("x.grid", float(kGridCells)));
+        if (cells != mCells) {
+            c.render().waitIdle();
+            c.render().destroy(mMesh);
+            mGrid = makePlane(kGridSize, kGridSize, cells);
+            auto mesh = c.render().createMesh(mGrid, "bench.water");
+            if (!mesh) return mesh.error();
+            mMesh = *mesh;
+            c.scene().get<Render>(mSea)->mesh = mMesh;
+            mCells = cells;
+        }
         c.measure(mCamera, row, {.vertexPositions = uint32_t(mGrid.vertices.size())}, kTime);
         const auto& gpu = c.render().capturedPositions();
         double maxHeightError = 0.0;
@@ -77,7 +93,7 @@ public:
             folded += gerstnerJacobian(water, xz, float(kTime)) <= 0.0f ? 1 : 0;
         }
         row.metrics = {{"folded_fraction", double(folded) / double(mGrid.vertices.size())},
-                       {"height_error_max_m", maxHeightError}};
+                       {"height_error_max_m", maxHeightError}, {"vertices", double(mGrid.vertices.size())}};
         return {};
     }
     void tearDown(BenchContext& c) override {
@@ -92,6 +108,7 @@ public:
 
 private:
     MeshData mGrid;
+    uint32_t mCells = kGridCells;
     MeshHandle mMesh;
     MaterialHandle mMaterial;
     Entity mSea, mSun, mCamera;
