@@ -16,7 +16,12 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     vec3 albedo = draw.baseColor.rgb;
-    if (kTextured) albedo *= texture(albedoTexture, inUv).rgb;
+    float opacity = draw.baseColor.a;
+    if (kTextured) {
+        vec4 texel = texture(albedoTexture, inUv);
+        albedo *= texel.rgb;
+        opacity *= texel.a;
+    }
     vec3 n = normalize(inNormal);
     if (!gl_FrontFacing) n = -n;
     float shadow = shadowFactor(inWorldPos, n);
@@ -34,5 +39,6 @@ void main() {
         vec4 ls = frame.lightViewProj * vec4(inWorldPos, 1.0);
         color = vec3(ls.xy * 0.5 + 0.5, ls.z);
     }
-    outColor = vec4(color, 1.0);
+    // Alpha matters only to blended materials (BlendMode::Alpha); opaque ones ignore it.
+    outColor = vec4(color, opacity);
 }

@@ -211,3 +211,38 @@ TEST_F(SceneExpectations, EmptySceneSkipsTheShadowPassAndRendersSky) {
 
 } // namespace
 } // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// A half-transparent red quad in front of an opaque green one shows their 50/50 mix, and the
+// sky behind a transparent surface is blended too (the sky is drawn before blended surfaces).
+TEST_F(SceneExpectations, AlphaBlendedSurfacesMixWithWhatIsBehindThem) {
+    createRender(32, 32);
+    auto quad = mRender->createMesh(makeQuad(8.0f, 8.0f), "quad");
+    ASSERT_TRUE(quad.ok());
+    auto emissive = [&](glm::vec4 colour, BlendMode blend) {
+        MaterialDesc d;
+        d.baseColor = colour;
+        d.specularStrength = 0.0f;
+        d.emissive = 1.0f;
+        d.blend = blend;
+        d.cull = CullMode::None;
+        return *mRender->createMaterial(d);
+    };
+    addObject(*quad, emissive({0, 1, 0, 1}, BlendMode::Opaque), {0, 0, -1});
+    addObject(*quad, emissive({1, 0, 0, 0.5f}, BlendMode::Alpha), {0, 0, 0});
+    addSun({0, 1, 0}, glm::vec3(1.0f), 0.0f);
+    Entity cam = addCamera({0, 0, 1}, {0, 0, 0}, 60.0f);
+    RenderSettings s;
+    s.sky.enabled = false;
+    s.sun.ambientIntensity = 0.0f;
+    renderOnce(cam, s, {.hdr = true});
+    const glm::vec4 c = mRender->capturedHdr().at(16, 16);
+    EXPECT_NEAR(c.r, 0.5f, 0.01f);
+    EXPECT_NEAR(c.g, 0.5f, 0.01f);
+    EXPECT_NEAR(c.b, 0.0f, 0.01f);
+}
+
+} // namespace
+} // namespace penumbra

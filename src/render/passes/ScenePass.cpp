@@ -9,6 +9,7 @@
 #include "interop.h"
 
 #include <algorithm>
+#include <vector>
 
 namespace penumbra {
 
@@ -96,14 +97,14 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSet, 0, nullptr);
 
     VkPipeline bound = VK_NULL_HANDLE;
-    for (const DrawItem& d : view.draws) {
+    auto draw = [&](const DrawItem& d) {
         const GpuMesh* mesh = resources.mesh(d.mesh);
         const GpuMaterial* material = resources.material(d.material);
-        if (!mesh || !material) continue;
+        if (!mesh || !material) return;
         // A material whose texture was destroyed would sample a dead image: skip it.
-        if (material->desc.albedoTexture && !resources.texture(material->desc.albedoTexture)) continue;
+        if (material->desc.albedoTexture && !resources.texture(material->desc.albedoTexture)) return;
         auto variant = resources.pipelineFor(d.material, constants);
-        if (!variant) continue;
+        if (!variant) return;
         VkPipeline pipeline = mPipelines.get(*variant);
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -122,12 +123,27 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
         vkCmdBindIndexBuffer(cmd, mesh->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, mesh->indexCount, 1, 0, 0, 0);
         drawCalls++;
+    };
+    auto blended = [&](const DrawItem& d) {
+        const GpuMaterial* m = resources.material(d.material);
+        return m && m->desc.blend == BlendMode::Alpha;
+    };
+    // Opaque geometry, then the sky behind it, then blended surfaces back to front over both.
+    std::vector<const DrawItem*> transparent;
+    for (const DrawItem& d : view.draws) {
+        if (blended(d)) transparent.push_back(&d);
+        else draw(d);
     }
     if (settings.sky.enabled) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mSkyPipeline));
+        bound = VK_NULL_HANDLE;
         vkCmdDraw(cmd, 3, 1, 0, 0);
         drawCalls++;
     }
+    auto distance = [&](const DrawItem* d) { return glm::length(glm::vec3(d->world[3]) - view.cameraPosition); };
+    std::sort(transparent.begin(), transparent.end(),
+              [&](const DrawItem* a, const DrawItem* b) { return distance(a) > distance(b); });
+    for (const DrawItem* d : transparent) draw(*d);
     vkCmdEndRendering(cmd);
     transitionImage(cmd, mHdr, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
