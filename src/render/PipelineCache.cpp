@@ -66,6 +66,12 @@ Result<uint32_t> PipelineCache::acquire(const PipelineKey& key) {
     return index;
 }
 
+uint32_t PipelineCache::acquireBuiltIn(const PipelineKey& key) {
+    auto id = acquire(key);
+    if (!id) vkCheckFailed(VK_ERROR_INITIALIZATION_FAILED, id.error().message.c_str(), __FILE__, __LINE__);
+    return *id;
+}
+
 void PipelineCache::reload(const std::vector<std::string>& changed) {
     for (Entry& e : mEntries) {
         const bool uses = std::find(changed.begin(), changed.end(), e.key.vertexShader) != changed.end() ||

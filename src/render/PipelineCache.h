@@ -41,6 +41,9 @@ public:
     PipelineCache& operator=(const PipelineCache&) = delete;
 
     Result<uint32_t> acquire(const PipelineKey& key);
+    // For the passes' own pipelines: their shaders compiled at start-up, so a failure here is a
+    // programmer error and aborts with the compiler's message.
+    uint32_t acquireBuiltIn(const PipelineKey& key);
     VkPipeline get(uint32_t id) const { return mEntries[id].pipeline; }
     void reload(const std::vector<std::string>& changedShaders);
     size_t size() const { return mEntries.size(); }

@@ -48,9 +48,7 @@ void PostPass::record(VkCommandBuffer cmd, const FrameTarget& target, const Post
                         .layout = mFrame.postLayout(),
                         .specialization = spec,
                         .name = "pipeline.post"};
-        auto p = mPipelines.acquire(key);
-        if (!p) vkCheckFailed(VK_ERROR_INITIALIZATION_FAILED, p.error().message.c_str(), __FILE__, __LINE__);
-        found = mVariants.insert(mVariants.end(), {variant, *p});
+        found = mVariants.insert(mVariants.end(), {variant, mPipelines.acquireBuiltIn(key)});
     }
     transitionImage(cmd, target.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
@@ -66,10 +64,7 @@ void PostPass::record(VkCommandBuffer cmd, const FrameTarget& target, const Post
                        .colorAttachmentCount = 1,
                        .pColorAttachments = &color};
     vkCmdBeginRendering(cmd, &ri);
-    VkViewport vp{0, 0, float(target.extent.width), float(target.extent.height), 0, 1};
-    VkRect2D scissor{{0, 0}, target.extent};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    setFullViewport(cmd, target.extent);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(found->second));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mFrame.postLayout(), 0, 1, &mSet, 0, nullptr);
     gpu::PostPush push{};

@@ -3,6 +3,7 @@
 
 #include "render/FrameResources.h"
 #include "render/PipelineCache.h"
+#include "render/vulkan/Pipelines.h"
 #include "render/ResourceManager.h"
 #include "render/vulkan/VulkanDevice.h"
 
@@ -27,9 +28,7 @@ ScenePass::ScenePass(VulkanDevice& device, GpuResources& resources, PipelineCach
                     .depthFormat = kDepthFormat,
                     .layout = frame.sceneLayout(),
                     .name = "pipeline.sky"};
-    auto p = pipelines.acquire(sky);
-    if (!p) vkCheckFailed(VK_ERROR_INITIALIZATION_FAILED, p.error().message.c_str(), __FILE__, __LINE__);
-    mSkyPipeline = *p;
+    mSkyPipeline = pipelines.acquireBuiltIn(sky);
     createTargets(extent);
 }
 
@@ -89,10 +88,7 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
                        .pColorAttachments = &color,
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
-    VkViewport vp{0, 0, float(extent.width), float(extent.height), 0, 1};
-    VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    setFullViewport(cmd, extent);
     const VkPipelineLayout layout = mFrame.sceneLayout();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSet, 0, nullptr);
 

@@ -33,9 +33,7 @@ ShadowPass::ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCa
                     .depthFormat = kFormat,
                     .layout = frame.sceneLayout(),
                     .name = "pipeline.shadow"};
-    auto p = pipelines.acquire(key);
-    if (!p) vkCheckFailed(VK_ERROR_INITIALIZATION_FAILED, p.error().message.c_str(), __FILE__, __LINE__);
-    mPipeline = *p;
+    mPipeline = pipelines.acquireBuiltIn(key);
     createMap(resolution);
 }
 
@@ -106,10 +104,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
                        .layerCount = 1,
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
-    VkViewport vp{0, 0, float(extent.width), float(extent.height), 0, 1};
-    VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    setFullViewport(cmd, extent);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mPipeline));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mFrame.sceneLayout(), 0, 1, &frameSet, 0, nullptr);
     for (const DrawItem& d : view.draws) {

@@ -120,6 +120,13 @@ VkPipeline createGraphicsPipeline(VulkanDevice& device, const GraphicsPipelineDe
     return pipeline;
 }
 
+void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent) {
+    const VkViewport vp{0, 0, float(extent.width), float(extent.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 VkPipelineLayout createPipelineLayout(VulkanDevice& device, const std::vector<VkDescriptorSetLayout>& sets,
                                       PushRange push, const std::string& name) {
     VkPushConstantRange range{push.stages, 0, push.size};

@@ -33,6 +33,8 @@ struct GraphicsPipelineDesc {
 };
 
 VkPipeline createGraphicsPipeline(VulkanDevice& device, const GraphicsPipelineDesc& desc);
+// Dynamic viewport and scissor covering the whole render area.
+void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent);
 VkShaderModule createShaderModule(VulkanDevice& device, const std::vector<uint32_t>& spirv, const std::string& name);
 
 struct PushRange {
