@@ -2,9 +2,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 #include "lighting.glsl"
+#include "lights.glsl"
 
 layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
 layout(constant_id = 3) const bool kTextured = false;
+layout(constant_id = 4) const int kLightMode = PENUMBRA_LIGHTS_NONE;
+layout(constant_id = 5) const bool kCountLights = false;
 
 layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
 layout(push_constant) uniform Push { DrawPush draw; };
@@ -13,6 +16,28 @@ layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 0) out vec4 outColor;
+
+// Point and spot lights from the list of this fragment's tile or cluster; every light when there
+// is no list or the list overflowed its capacity. `evaluated` = lights looked at.
+vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, float shininess, out uint evaluated) {
+    evaluated = 0u;
+    vec3 sum = vec3(0.0);
+    if (kLightMode == PENUMBRA_LIGHTS_NONE) return sum;
+    if (kLightMode == PENUMBRA_LIGHTS_TILES || kLightMode == PENUMBRA_LIGHTS_CLUSTERS) {
+        uint cell = kLightMode == PENUMBRA_LIGHTS_TILES ? tileCell(gl_FragCoord.xy) : clusterCell(gl_FragCoord.xy, viewDepth(p));
+        uint count = grid[cell];
+        if (count <= cellCapacity()) {
+            for (uint k = 0u; k < count; ++k)
+                sum += evalLocalLight(lights[cellLight(cell, k)], p, n, v, albedo, specStrength, shininess);
+            evaluated = count;
+            return sum;
+        }
+    }
+    uint count = lightCount();
+    for (uint i = 0u; i < count; ++i) sum += evalLocalLight(lights[i], p, n, v, albedo, specStrength, shininess);
+    evaluated = count;
+    return sum;
+}
 
 void main() {
     vec3 albedo = draw.baseColor.rgb;
@@ -24,18 +49,29 @@ void main() {
     }
     vec3 n = normalize(inNormal);
     if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(frame.cameraPosition.xyz - inWorldPos);
     float shadow = shadowFactor(inWorldPos, n);
-    vec3 color = blinnPhong(n, frame.sunDirection.xyz, normalize(frame.cameraPosition.xyz - inWorldPos), albedo,
-                            draw.material.x, draw.material.y, shadow);
+    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, draw.material.x, draw.material.y, shadow);
+    uint evaluated;
+    color += localLighting(inWorldPos, n, v, albedo, draw.material.x, draw.material.y, evaluated);
     color += albedo * draw.material.w;
+    if (kCountLights) atomicAdd(counters.evaluated[uint(gl_FragCoord.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 
     const int view = kDebugView;
     if (view == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
     else if (view == PENUMBRA_DEBUG_ALBEDO) color = albedo;
     else if (view == PENUMBRA_DEBUG_DEPTH) color = vec3(pow(gl_FragCoord.z, 64.0));
     else if (view == PENUMBRA_DEBUG_SHADOW_FACTOR) color = vec3(shadow);
-    else if (view == PENUMBRA_DEBUG_SHADOW_MAP) color = shadowMapDebug();
-    else if (view == PENUMBRA_DEBUG_LIGHT_SPACE) {
+    else if (view == PENUMBRA_DEBUG_SHADOW_MAP) color = shadowMapDebug(gl_FragCoord.xy);
+    else if (view == PENUMBRA_DEBUG_LIGHT_COUNT) {
+        uint reaching = 0u;
+        if (kLightMode == PENUMBRA_LIGHTS_ALL || kLightMode == PENUMBRA_LIGHTS_NONE) {
+            for (uint i = 0u; i < lightCount(); ++i) reaching += lightReaches(lights[i], inWorldPos) ? 1u : 0u;
+        } else {
+            reaching = evaluated;
+        }
+        color = lightCountColor(reaching);
+    } else if (view == PENUMBRA_DEBUG_LIGHT_SPACE) {
         vec4 ls = frame.lightViewProj * vec4(inWorldPos, 1.0);
         color = vec3(ls.xy * 0.5 + 0.5, ls.z);
     }

@@ -10,6 +10,14 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/ResourceManager.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ShadowPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ScenePass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/GeometryPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/LightCullPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/DeferredLightingPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/MaterialDrawer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/LightBuffers.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/LightPlan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/LightingProfile.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/SceneTargets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ImGuiOverlay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderCompiler.cpp
@@ -28,6 +36,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/App.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/CameraController.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/DemoScenes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/LightField.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorActions.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorCommands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorComponentCommands.cpp

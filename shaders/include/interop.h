@@ -22,6 +22,20 @@ using mat4 = glm::mat4;
 #define PENUMBRA_DEBUG_SHADOW_FACTOR 4
 #define PENUMBRA_DEBUG_LIGHT_SPACE 5
 #define PENUMBRA_DEBUG_SHADOW_MAP 6
+#define PENUMBRA_DEBUG_LIGHT_COUNT 7
+
+// How scene fragments find the point and spot lights (specialization constant 4).
+#define PENUMBRA_LIGHTS_NONE 0      // sun only
+#define PENUMBRA_LIGHTS_ALL 1       // every light (forward)
+#define PENUMBRA_LIGHTS_TILES 2     // the per-tile lists of the Forward+ cull pass
+#define PENUMBRA_LIGHTS_CLUSTERS 3  // the per-cluster lists of the clustered assignment pass
+
+#define PENUMBRA_TILE_SIZE 16
+#define PENUMBRA_CLUSTERS_X 16
+#define PENUMBRA_CLUSTERS_Y 9
+#define PENUMBRA_CLUSTERS_Z 24
+// Evaluated-light counters are spread over this many words to keep atomics apart and below 2^32.
+#define PENUMBRA_EVAL_COUNTERS 64
 
 // Tone mappers (PostPush.params.y).
 #define PENUMBRA_TONEMAP_ACES 0
@@ -45,6 +59,17 @@ struct FrameUniforms {
     vec4 skyParams;       // x = cos(sun disc angular radius), y = disc radiance scale, z = glow strength, w = glow exponent
     vec4 skyHorizon;      // rgb horizon colour scale, w unused
     ivec4 debug;          // x = debug view, y/z = target width/height in pixels
+    mat4 invProj;
+    ivec4 lightInfo;      // x = point/spot light count, y/z = light grid cells in x/y, w = list capacity per cell
+    vec4 clusterInfo;     // x = near, y = far, z = depth slices / log(far / near), w unused
+    ivec4 gridInfo;       // x = cells in the light grid (tiles, or clusters over every slice), y = depth slices
+};
+
+// A point or spot light in world space.
+struct GpuLight {
+    vec4 positionRange;   // xyz position, w = range (no light at or beyond it; <= 0: none at all)
+    vec4 color;           // rgb radiance scale (colour * intensity), w = cos(outer cone angle); < -1: point light
+    vec4 direction;       // xyz unit cone axis (spot), w = cos(inner cone angle)
 };
 
 #define PENUMBRA_MAX_WAVES 64
@@ -70,7 +95,8 @@ struct PostPush {
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
-static_assert(sizeof(penumbra::gpu::FrameUniforms) == 5 * 64 + 8 * 16 + 16);
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 8 * 16 + 4 * 16);
+static_assert(sizeof(penumbra::gpu::GpuLight) == 48);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);
 static_assert(PENUMBRA_MAX_WAVES == penumbra::kMaxGerstnerWaves);

@@ -47,10 +47,10 @@ float shadowFactor(vec3 worldPos, vec3 n) {
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
-// Fragment stages only. Debug view: the shadow map itself stretched over the screen (near = dark, far = bright).
-vec3 shadowMapDebug() {
-    vec2 uv = gl_FragCoord.xy / vec2(frame.debug.yz);
-    return vec3(pow(texture(shadowMapDepth, uv).r, 4.0));
+// Debug view: the shadow map itself stretched over the screen (near = dark, far = bright).
+vec3 shadowMapDebug(vec2 fragCoord) {
+    vec2 uv = fragCoord / vec2(frame.debug.yz);
+    return vec3(pow(textureLod(shadowMapDepth, uv, 0.0).r, 4.0));
 }
 
 // Blinn-Phong: ambient + shadowed sun (diffuse + specular). l points toward the sun, v toward

@@ -136,6 +136,7 @@ App::FrameResult App::frame(uint64_t index, bool last) {
     mCamera.update(mWindow.get(), dt, CameraController::Mode(mCameraSettings.mode), mCameraSettings.moveSpeed);
     if (Transform* ct = mScene.get<Transform>(mLoaded.camera)) mCamera.apply(*ct);
     if (Camera* cam = mScene.get<Camera>(mLoaded.camera)) cam->verticalFovRad = glm::radians(mCameraSettings.verticalFovDeg);
+    if (mLoaded.update) mLoaded.update(mScene, mSettings, t);
     mScene.updateTransforms(t, dt);
 
     // The editor edits the scene before it is extracted, so this frame draws the result.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/DemoScenes.h"
 
+#include "app/LightField.h"
 #include "app/ModelInstantiator.h"
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/Primitives.h"
@@ -9,7 +10,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace penumbra {
 namespace {
@@ -230,6 +233,39 @@ Status buildModels(SceneBuilder& b, LoadedScene& out, HierarchyContext& scene, R
     return {};
 }
 
+// Night over a field of blocks and pillars (depth discontinuities everywhere) lit by
+// `lights.count` animated point and spot lights.
+Status buildLights(SceneBuilder& b, LoadedScene& out) {
+    constexpr float kHalf = 20.0f;
+    PENUMBRA_TRY(plane, b.mesh(makePlane(2.0f * kHalf + 4.0f, 2.0f * kHalf + 4.0f, 8), "ground"));
+    PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
+    PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
+    PENUMBRA_TRY(ground, b.material("ground", {0.5f, 0.5f, 0.5f}, 0.3f, 32.0f));
+    PENUMBRA_TRY(stone, b.material("stone", {0.7f, 0.68f, 0.62f}, 0.2f, 16.0f));
+    PENUMBRA_TRY(metal, b.material("metal", {0.6f, 0.6f, 0.65f}, 0.8f, 96.0f));
+    b.object("Ground", *plane, *ground, {0, 0, 0});
+    for (int i = 0; i < 7; ++i)
+        for (int j = 0; j < 7; ++j) {
+            const float x = -15.0f + 5.0f * float(i), z = -15.0f + 5.0f * float(j);
+            const float h = 0.5f + 3.5f * float((i * 7 + j * 3) % 5) / 4.0f;
+            if ((i + j) % 3 == 0)
+                b.object("Ball", *sphere, *metal, {x, 0.8f, z}, glm::vec3(0.8f));
+            else
+                b.object("Block", *cube, *stone, {x, 0.5f * h, z}, glm::vec3(1.2f, h, 1.2f));
+        }
+    auto field = std::make_shared<LightField>(kHalf);
+    out.update = [field](HierarchyContext& scene, const RenderSettings& s, double time) {
+        field->update(scene, uint32_t(std::clamp(s.lights.count, 0, 65536)), s.lights.animate, time);
+    };
+    out.release = [field](HierarchyContext& scene) { field->release(scene); };
+    out.focus = {0.0f, 0.0f, 0.0f};
+    out.distance = 34.0f;
+    out.yawDeg = 30.0f;
+    out.pitchDeg = -38.0f;
+    out.settings = {{"sun.elevation", "-4"}, {"sun.intensity", "0.05"}, {"sun.ambient", "0.05"}, {"post.exposure", "0.5"}};
+    return {};
+}
+
 } // namespace
 
 std::vector<DemoSceneInfo> demoScenes() {
@@ -237,7 +273,8 @@ std::vector<DemoSceneInfo> demoScenes() {
             {"terrain", "a heightmap grid from a function with spheres above it"},
             {"water", "a Gerstner sea at sunset with floating objects (Fresnel sky reflection, sun glints)"},
             {"hierarchy", "an orrery: parented transforms animated by per-tick callbacks"},
-            {"models", "glTF models from the assimp test set (BoxTextured, 2CylinderEngine, ClearCoat)"}};
+            {"models", "glTF models from the assimp test set (BoxTextured, 2CylinderEngine, ClearCoat)"},
+            {"lights", "many animated point and spot lights over blocks at night (lights.count, render.pipeline)"}};
 }
 
 Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,
@@ -250,6 +287,7 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     else if (name == "terrain") s = buildTerrain(b, out);
     else if (name == "water") s = buildWater(b, out, render, water);
     else if (name == "hierarchy") s = buildOrrery(b, out);
+    else if (name == "lights") s = buildLights(b, out);
     else if (name == "models") {
         Log quiet;
         quiet.setEchoLevel(LogLevel::Error);
@@ -272,6 +310,7 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
 }
 
 void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& render) {
+    if (loaded.release) loaded.release(scene);
     for (Entity e : loaded.entities) scene.destroyEntity(e);
     for (MaterialHandle m : loaded.materials) render.destroy(m);
     for (TextureHandle t : loaded.textures) render.destroy(t);

@@ -4,6 +4,9 @@
 #include "penumbra/core/Result.h"
 #include "penumbra/hierarchy/HierarchyContext.h"
 #include "penumbra/render/Material.h"
+#include "penumbra/render/RenderSettings.h"
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -29,6 +32,10 @@ struct LoadedScene {
     std::vector<TextureHandle> textures;
     // Parameter settings of a built-in scene (key, value), applied after it is built.
     std::vector<std::pair<std::string, std::string>> settings;
+    // Scenes that follow live settings (the `lights` scene's light count): `update` runs every
+    // frame before transforms are updated; `release` undoes what it created.
+    std::function<void(HierarchyContext&, const RenderSettings&, double time)> update;
+    std::function<void(HierarchyContext&)> release;
     glm::vec3 focus{0.0f};
     float distance = 10.0f;
     float yawDeg = 40.0f;

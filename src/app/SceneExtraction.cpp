@@ -6,6 +6,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
+
 namespace penumbra {
 
 glm::mat4 vulkanPerspective(float verticalFovRad, float aspect, float nearPlane, float farPlane) {
@@ -25,10 +27,26 @@ SceneView extractSceneView(HierarchyContext& scene, Entity camera, float aspect,
     Camera cam;
     if (const Camera* c = scene.get<Camera>(camera)) cam = *c;
     view.proj = vulkanPerspective(cam.verticalFovRad, aspect, cam.nearPlane, cam.farPlane);
+    view.nearPlane = cam.nearPlane;
+    view.farPlane = cam.farPlane;
 
     bool haveSun = false;
     scene.each<Light, Transform>([&](Entity, Light& light, Transform& t) {
-        if (haveSun || light.type != LightType::Directional) return;
+        if (light.type != LightType::Directional) {
+            LocalLight l;
+            l.position = glm::vec3(t.world[3]);
+            l.range = light.range;
+            l.radiance = light.color * light.intensity;
+            l.spot = light.type == LightType::Spot;
+            const glm::vec3 axis = -glm::vec3(t.world[2]); // spots shine along world -Z
+            const float len = glm::length(axis);
+            l.direction = len > 0.0f ? axis / len : glm::vec3(0.0f, -1.0f, 0.0f);
+            l.cosInner = std::cos(light.innerConeRad);
+            l.cosOuter = std::cos(light.outerConeRad);
+            view.lights.push_back(l);
+            return;
+        }
+        if (haveSun) return;
         haveSun = true;
         view.sunDirection = glm::normalize(glm::vec3(t.world[2])); // +Z axis points toward the sun
         view.sunColor = light.color;

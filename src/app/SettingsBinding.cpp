@@ -27,8 +27,13 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("post.saturation", &s.post.saturation, 0.0f, 4.0f, "HSV grading: saturation scale");
     r.addFloat("post.value", &s.post.value, 0.0f, 4.0f, "HSV grading: value (brightness) scale");
     r.addBool("debug.nanView", &s.post.nanView, "mark NaN (magenta), Inf (cyan) and clipped (red) pixels");
-    r.addEnum("debug.view", &s.debugView, {"none", "normals", "albedo", "depth", "shadow", "lightspace", "shadowmap"},
-              "debug view of the scene pass");
+    r.addEnum("debug.view", &s.debugView,
+              {"none", "normals", "albedo", "depth", "shadow", "lightspace", "shadowmap", "lightcount"},
+              "debug view of the scene pass (lightcount: lights per tile or cluster as a heat map)");
+    r.addEnum("render.pipeline", &s.lighting.pipeline, {"auto", "forward", "forwardplus", "deferred", "clustered"},
+              "light pipeline for point and spot lights (auto: per light count from the device profile)");
+    r.addInt("lights.count", &s.lights.count, 0, 65536, "animated point and spot lights of the `lights` scene");
+    r.addBool("lights.animate", &s.lights.animate, "move the lights of the `lights` scene");
 
     r.addBool("sky.enabled", &s.sky.enabled, "draw the sky");
     r.addFloat("sky.sunDiscSize", &s.sky.sunDiscDegrees, 0.05f, 10.0f, "angular radius of the sun disc in degrees");

@@ -195,7 +195,8 @@ bool ReferenceRenderer::occluded(const SurfaceHit& surface, glm::vec3 toLight, f
     return false;
 }
 
-glm::vec3 ReferenceRenderer::shade(const SurfaceHit& surface, glm::vec3 toViewer, bool sunLit, float offset) const {
+glm::vec3 ReferenceRenderer::shade(const SurfaceHit& surface, glm::vec3 toViewer, bool sunLit, float offset,
+                                   bool localShadows) const {
     const ReferenceMaterial& m = *surface.material;
     const glm::vec3 n = surface.normal;
     glm::vec3 color = mAmbient * m.albedo + m.albedo * m.emissive;
@@ -207,7 +208,7 @@ glm::vec3 ReferenceRenderer::shade(const SurfaceHit& surface, glm::vec3 toViewer
         const glm::vec3 l = toLight / d;
         float scale = pointAttenuation(d, range);
         if (spot) scale *= spotCone(*spot, l);
-        if (!(scale > 0.0f) || glm::dot(n, l) <= 0.0f || occluded(surface, l, d, offset)) return;
+        if (!(scale > 0.0f) || glm::dot(n, l) <= 0.0f || (localShadows && occluded(surface, l, d, offset))) return;
         color += radiance * scale * blinnPhongDirect(n, l, toViewer, m);
     };
     for (const PointLight& p : mPointLights) addLocal(p.position, p.color * p.intensity, p.range, nullptr);
@@ -241,7 +242,7 @@ ReferenceRenderer::Sample ReferenceRenderer::tracePixel(uint32_t x, uint32_t y, 
                  !occluded(surface, toSun, std::numeric_limits<float>::infinity(), offset);
     if (wantColor) {
         const glm::vec3 toViewer = glm::normalize(mCameraPosition - surface.position);
-        sample.color = glm::vec4(shade(surface, toViewer, sample.lit, offset), 1.0f);
+        sample.color = glm::vec4(shade(surface, toViewer, sample.lit, offset, options.localShadows), 1.0f);
     }
     return sample;
 }

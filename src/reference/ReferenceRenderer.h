@@ -22,6 +22,8 @@ struct ReferenceOptions {
     // Shadow-ray origins move this far off the surface along the geometric normal, in units of
     // the scene's size (the diagonal of its finite geometry and the camera).
     float rayOffsetScale = 1e-5f;
+    // Shadow rays for point and spot lights (the GPU pipelines do not shadow them).
+    bool localShadows = true;
 };
 
 // Per-pixel surface data, row-major with row 0 at the top, width * height entries each.
@@ -72,7 +74,7 @@ private:
                       bool wantColor) const;
     bool closestSurface(const ReferenceRay& ray, float tMax, SurfaceHit& out) const;
     bool occluded(const SurfaceHit& surface, glm::vec3 toLight, float distance, float offset) const;
-    glm::vec3 shade(const SurfaceHit& surface, glm::vec3 toViewer, bool sunLit, float offset) const;
+    glm::vec3 shade(const SurfaceHit& surface, glm::vec3 toViewer, bool sunLit, float offset, bool localShadows) const;
     float rayOffset(const ReferenceOptions& options) const { return options.rayOffsetScale * mSceneScale; }
 
     std::vector<TriangleInfo> mTriangles; // indexed by Bvh triangle index

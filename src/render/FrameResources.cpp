@@ -15,13 +15,25 @@ namespace penumbra {
 namespace {
 
 constexpr VkShaderStageFlags kGraphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkShaderStageFlags kShading = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkShaderStageFlags kAll = kGraphics | VK_SHADER_STAGE_COMPUTE_BIT;
 const std::vector<BindingDesc> kFrameBindings{
-    {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
-    {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+    {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAll},
+    {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-    {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}, // the shadow map's raw depth
+    {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the shadow map's raw depth
+    {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // point and spot lights
+    {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // light grid
+    {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // light counters
+};
+// Set 1 of the light compute passes: scene depth, the two G-buffer targets, the HDR target.
+const std::vector<BindingDesc> kComputeBindings{
+    {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
 };
 constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write
 constexpr uint32_t kSkyFaceSize = 32;
@@ -57,6 +69,8 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
                                   "penumbra.layout.post");
     mSceneLayout = createPipelineLayout(device, {mFrameLayout, mMaterialLayout}, {sizeof(gpu::DrawPush), kGraphics},
                                         "penumbra.pipelineLayout.scene");
+    mComputeSetLayout = createSetLayout(device, kComputeBindings, "penumbra.layout.lightCompute");
+    mComputeLayout = createPipelineLayout(device, {mFrameLayout, mComputeSetLayout}, {0, 0}, "penumbra.pipelineLayout.lightCompute");
     mPostPipelineLayout = createPipelineLayout(device, {mPostLayout},
                                                {sizeof(gpu::PostPush), VK_SHADER_STAGE_FRAGMENT_BIT},
                                                "penumbra.pipelineLayout.post");
@@ -91,6 +105,8 @@ FrameResources::~FrameResources() {
     vkDestroyDescriptorPool(dev, mPool, nullptr);
     vkDestroyPipelineLayout(dev, mSceneLayout, nullptr);
     vkDestroyPipelineLayout(dev, mPostPipelineLayout, nullptr);
+    vkDestroyPipelineLayout(dev, mComputeLayout, nullptr);
+    vkDestroyDescriptorSetLayout(dev, mComputeSetLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev, mFrameLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev, mMaterialLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev, mPostLayout, nullptr);
@@ -132,5 +148,7 @@ void FrameResources::setShadowMap(VkImageView view, VkSampler compareSampler, Vk
         writeImage(mDevice, f.set, 5, view, rawSampler, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
     }
 }
+
+const std::vector<BindingDesc>& FrameResources::computeBindings() { return kComputeBindings; }
 
 } // namespace penumbra

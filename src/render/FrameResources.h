@@ -2,6 +2,7 @@
 #pragma once
 #include "render/vulkan/FrameLoop.h"
 #include "render/vulkan/GpuResources.h"
+#include "render/vulkan/Pipelines.h"
 
 #include <glm/glm.hpp>
 
@@ -26,6 +27,9 @@ public:
     VkDescriptorSetLayout postSetLayout() const { return mPostLayout; }
     VkPipelineLayout sceneLayout() const { return mSceneLayout; }
     VkPipelineLayout postLayout() const { return mPostPipelineLayout; }
+    VkDescriptorSetLayout computeSetLayout() const { return mComputeSetLayout; }
+    VkPipelineLayout computeLayout() const { return mComputeLayout; } // frame set + compute set
+    static const std::vector<BindingDesc>& computeBindings();
 
     VkDescriptorSet frameSet(uint32_t frame) const { return mFrames[frame].set; }
     void* uniforms(uint32_t frame) const { return mFrames[frame].uniforms.mapped(); }
@@ -51,6 +55,8 @@ private:
     VkDescriptorSetLayout mPostLayout = VK_NULL_HANDLE;
     VkPipelineLayout mSceneLayout = VK_NULL_HANDLE;
     VkPipelineLayout mPostPipelineLayout = VK_NULL_HANDLE;
+    VkDescriptorSetLayout mComputeSetLayout = VK_NULL_HANDLE;
+    VkPipelineLayout mComputeLayout = VK_NULL_HANDLE;
     VkDescriptorPool mPool = VK_NULL_HANDLE;
     VkSampler mSkySampler = VK_NULL_HANDLE;
     GpuImage mSky;

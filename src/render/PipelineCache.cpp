@@ -12,7 +12,7 @@ namespace penumbra {
 
 std::string PipelineKey::id() const {
     std::ostringstream s;
-    s << vertexShader << '|' << fragmentShader << '|' << int(vertexInput) << '|' << cullMode << '|' << depthTest
+    s << computeShader << '|' << vertexShader << '|' << fragmentShader << '|' << int(vertexInput) << '|' << cullMode << '|' << depthTest
       << depthWrite << '|' << int(depthCompare) << '|' << depthBias << alphaBlend << '|' << int(depthFormat) << '|'
       << reinterpret_cast<uintptr_t>(layout);
     for (VkFormat f : colorFormats) s << ',' << int(f);
@@ -30,6 +30,11 @@ PipelineCache::~PipelineCache() {
 }
 
 Result<VkPipeline> PipelineCache::build(const PipelineKey& key) {
+    if (!key.computeShader.empty()) {
+        auto comp = mShaders.get(key.computeShader);
+        if (!comp) return comp.error();
+        return createComputePipeline(mDevice, **comp, key.layout, key.specialization, key.name);
+    }
     auto vert = mShaders.get(key.vertexShader);
     if (!vert) return vert.error();
     const std::vector<uint32_t>* frag = nullptr;
@@ -74,7 +79,8 @@ uint32_t PipelineCache::acquireBuiltIn(const PipelineKey& key) {
 
 void PipelineCache::reload(const std::vector<std::string>& changed) {
     for (Entry& e : mEntries) {
-        const bool uses = std::find(changed.begin(), changed.end(), e.key.vertexShader) != changed.end() ||
+        const bool uses = std::find(changed.begin(), changed.end(), e.key.computeShader) != changed.end() ||
+                          std::find(changed.begin(), changed.end(), e.key.vertexShader) != changed.end() ||
                           std::find(changed.begin(), changed.end(), e.key.fragmentShader) != changed.end();
         if (!uses) continue;
         auto fresh = build(e.key);

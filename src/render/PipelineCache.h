@@ -14,6 +14,7 @@ class ShaderLibrary;
 class VulkanDevice;
 
 struct PipelineKey {
+    std::string computeShader; // set: a compute pipeline (only layout, specialization and name matter)
     std::string vertexShader;
     std::string fragmentShader; // empty: depth-only
     VertexInput vertexInput = VertexInput::Full;

@@ -4,6 +4,12 @@
 #include "core/Paths.h"
 #include "penumbra/window/Window.h"
 #include "render/FrameResources.h"
+#include "render/LightBuffers.h"
+#include "render/LightPlan.h"
+#include "render/SceneTargets.h"
+#include "render/passes/DeferredLightingPass.h"
+#include "render/passes/GeometryPass.h"
+#include "render/passes/LightCullPass.h"
 #include "render/PipelineCache.h"
 #include "render/ResourceManager.h"
 #include "render/passes/ImGuiOverlay.h"
@@ -31,6 +37,9 @@ const char* passName(PassId pass) {
     case PassId::Scene: return "scene";
     case PassId::Post: return "post";
     case PassId::Overlay: return "overlay";
+    case PassId::Prepass: return "prepass";
+    case PassId::LightCull: return "lightcull";
+    case PassId::Lighting: return "lighting";
     case PassId::Count: break;
     }
     return "?";
@@ -82,18 +91,27 @@ Status RenderContext::init() {
     mShaders = std::make_unique<ShaderLibrary>(
         shaderDir(), mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
     // Compile every built-in shader up front: a broken shader tree is a start-up error, not an abort.
-    for (const char* name : {"scene.vert", "scene.frag", "shadow.vert", "fullscreen.vert", "sky.vert", "sky.frag", "post.frag"})
+    for (const char* name : {"scene.vert", "scene.frag", "gbuffer.frag", "shadow.vert", "fullscreen.vert", "sky.vert",
+                             "sky.frag", "post.frag", "light_tiles.comp", "light_clusters.comp", "deferred.comp"})
         if (auto s = mShaders->get(name); !s) return s.error();
     mPipelines = std::make_unique<PipelineCache>(*mDevice, *mShaders, *mFrames);
     mFrameResources = std::make_unique<FrameResources>(*mDevice, *mResources);
     mManager = std::make_unique<ResourceManager>(*mDevice, *mResources, *mFrames, *mPipelines,
                                                  mFrameResources->materialSetLayout(), mFrameResources->sceneLayout(),
-                                                 ScenePass::kHdrFormat, ScenePass::kDepthFormat);
+                                                 SceneTargets::kHdrFormat, SceneTargets::kDepthFormat);
     mShadowPass = std::make_unique<ShadowPass>(*mDevice, *mResources, *mPipelines, *mFrameResources,
                                                static_cast<uint32_t>(RenderSettings{}.shadow.resolution));
-    mScenePass = std::make_unique<ScenePass>(*mDevice, *mResources, *mPipelines, *mFrameResources, extent);
+    mTargets = std::make_unique<SceneTargets>(*mDevice, *mResources, *mFrameResources, extent);
+    mScenePass = std::make_unique<ScenePass>(*mPipelines, *mFrameResources);
+    mGeometryPass = std::make_unique<GeometryPass>(*mPipelines, *mFrameResources);
+    mLightCull = std::make_unique<LightCullPass>(*mPipelines, *mFrameResources);
+    mDeferred = std::make_unique<DeferredLightingPass>(*mPipelines, *mFrameResources);
+    mLightBuffers = std::make_unique<LightBuffers>(*mDevice, *mResources, *mFrameResources);
+    mLightingProfile = profileForDevice(mConfig.lightingProfiles, mDevice->info().name);
+    mLog.info("render", "light pipeline profile for " + mDevice->info().name + ": '" + mLightingProfile.device +
+                            "' from " + mLightingProfile.source);
     mPostPass = std::make_unique<PostPass>(*mDevice, *mPipelines, *mFrameResources);
-    mPostPass->setInput(mScenePass->hdr());
+    mPostPass->setInput(mTargets->hdr());
     if (mConfig.ui) mOverlay = std::make_unique<ImGuiOverlay>(*mDevice, *mResources, mFrames->targetFormat());
     return {};
 }
@@ -104,7 +122,12 @@ RenderContext::~RenderContext() {
     // Reverse creation order; every member below needs the device.
     mOverlay.reset();
     mPostPass.reset();
+    mLightBuffers.reset();
+    mDeferred.reset();
+    mLightCull.reset();
+    mGeometryPass.reset();
     mScenePass.reset();
+    mTargets.reset();
     mShadowPass.reset();
     mManager.reset();
     mFrameResources.reset();
@@ -185,6 +208,12 @@ RenderStats RenderContext::stats() const {
     s.shadowRenders = mShadowRenders;
     s.shaderCacheHits = mShaders->cacheHits();
     s.shaderCompiles = mShaders->compiles();
+    s.lightPipeline = mLightStats.lightPipeline;
+    s.lightCount = mLightStats.lightCount;
+    s.lightListCapacity = mLightStats.lightListCapacity;
+    s.lightOverflowCells = mLightStats.lightOverflowCells;
+    s.lightMaxPerCell = mLightStats.lightMaxPerCell;
+    s.lightsPerPixel = mLightStats.lightsPerPixel;
     return s;
 }
 
@@ -209,7 +238,8 @@ uint64_t shadowKey(const SceneView& view, const glm::mat4& lightViewProj, uint32
 }
 
 gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, const ShadowPass::LightFit& light,
-                                uint32_t shadowResolution, bool shadowsOn, VkExtent2D extent) {
+                                uint32_t shadowResolution, bool shadowsOn, VkExtent2D extent, const LightPlan& plan,
+                                uint32_t cellCapacity) {
     gpu::FrameUniforms u{};
     u.view = view.view;
     u.proj = view.proj;
@@ -229,6 +259,11 @@ gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, 
                    s.sky.glowExponent};
     u.skyHorizon = {1.0f, 1.0f, 1.0f, 0.0f};
     u.debug = {s.debugView, int(extent.width), int(extent.height), 0};
+    u.invProj = glm::inverse(view.proj);
+    u.lightInfo = {int(view.lights.size()), int(plan.cellsX), int(plan.cellsY), int(cellCapacity)};
+    const float nearPlane = std::max(view.nearPlane, 1e-4f), farPlane = std::max(view.farPlane, nearPlane * 1.001f);
+    u.clusterInfo = {nearPlane, farPlane, float(PENUMBRA_CLUSTERS_Z) / std::log(farPlane / nearPlane), 0.0f};
+    u.gridInfo = {int(plan.cells), PENUMBRA_CLUSTERS_Z, 0, 0};
     return u;
 }
 
@@ -249,6 +284,18 @@ gpu::WaterUniforms makeWaterUniforms(const WaterSettings& w) {
 
 } // namespace
 
+namespace {
+
+constexpr uint64_t kMaxGridWords = 32u << 20; // 128 MiB of light lists at most
+
+uint32_t nextPowerOfTwo(uint32_t v) {
+    uint32_t p = 1;
+    while (p < v && p < (1u << 31)) p <<= 1;
+    return p;
+}
+
+} // namespace
+
 bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture) {
     const uint32_t shadowRes = static_cast<uint32_t>(std::clamp(settings.shadow.resolution, 16, 16384));
     if (shadowRes != mShadowPass->resolution()) {
@@ -258,24 +305,50 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     }
     std::optional<Frame> frame = mFrames->begin();
     if (!frame) return false;
-    if (frame->target.extent.width != mScenePass->extent().width ||
-        frame->target.extent.height != mScenePass->extent().height) {
+    const VkExtent2D extent = frame->target.extent;
+    if (extent.width != mTargets->extent().width || extent.height != mTargets->extent().height) {
         // The window (or headless size) changed: the HDR targets follow. Waiting idle here is
-        // rare and keeps the post pass's descriptor set simple.
+        // rare and keeps the descriptor sets that point at the targets simple.
         mFrames->waitIdle();
-        mScenePass->resize(frame->target.extent);
-        mPostPass->setInput(mScenePass->hdr());
+        mTargets->resize(extent);
+        mPostPass->setInput(mTargets->hdr());
     }
+
+    // Light lists: what the frame that last used this slot reported; lists that overflowed grow.
+    const LightCounterValues counters = mLightBuffers->counters(frame->index);
+    mLightStats.lightOverflowCells = counters.overflowCells;
+    mLightStats.lightMaxPerCell = counters.maxCellCount;
+    const LightPlan plan = planLights(LightPipeline(std::clamp(settings.lighting.pipeline, 0, 4)),
+                                      uint32_t(view.lights.size()), mLightingProfile, extent.width, extent.height);
+    if (plan.cells > 0) {
+        const uint32_t limit = uint32_t(std::max<uint64_t>(1, kMaxGridWords / plan.cells - 1));
+        if (counters.overflowCells > 0 && mCellCapacity < limit)
+            mCellCapacity = std::min(nextPowerOfTwo(counters.maxCellCount), limit);
+        mCellCapacity = std::min(mCellCapacity, limit);
+        if (mLightBuffers->gridTooSmall(plan.cells, mCellCapacity)) {
+            mFrames->waitIdle(); // every frame set points at the grid
+            mLightBuffers->resizeGrid(plan.cells, mCellCapacity);
+        }
+    }
+    if (plan.pipeline == LightPipeline::Deferred && !mTargets->hasGBuffer()) {
+        mFrames->waitIdle();
+        mTargets->ensureGBuffer();
+    }
+    mLightStats.lightPipeline = plan.pipeline;
+    mLightStats.lightCount = uint32_t(view.lights.size());
+    mLightStats.lightListCapacity = plan.cells > 0 ? mCellCapacity : 0;
 
     const bool hasCasters = std::any_of(view.draws.begin(), view.draws.end(), [](const DrawItem& d) { return d.castShadows; });
     const bool shadowsOn = settings.shadow.enabled && hasCasters;
     const ShadowPass::LightFit light = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
-    const gpu::FrameUniforms uniforms = makeUniforms(view, settings, light, shadowRes, shadowsOn, frame->target.extent);
+    const gpu::FrameUniforms uniforms =
+        makeUniforms(view, settings, light, shadowRes, shadowsOn, extent, plan, mCellCapacity);
     std::memcpy(mFrameResources->uniforms(frame->index), &uniforms, sizeof(uniforms));
     const gpu::WaterUniforms water = makeWaterUniforms(settings.water);
     std::memcpy(mFrameResources->waterUniforms(frame->index), &water, sizeof(water));
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame->index);
     VkCommandBuffer cmd = frame->cmd;
+    mLightBuffers->record(cmd, frame->index, view.lights);
 
     const uint64_t key = shadowsOn ? shadowKey(view, light.viewProj, shadowRes) : 0;
     if (shadowsOn && !(settings.shadow.cacheStatic && key == mShadowKey)) {
@@ -285,9 +358,8 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mShadowPass->record(cmd, view, *mManager, frameSet, mDrawCalls);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
     }
-    mFrames->beginPass(*frame, uint32_t(PassId::Scene));
-    mScenePass->record(cmd, view, settings, shadowsOn, *mManager, frameSet, mDrawCalls);
-    mFrames->endPass(*frame, uint32_t(PassId::Scene));
+    recordScene(*frame, plan, view, settings, shadowsOn, capture.countLights);
+    mLightBuffers->recordHostRead(cmd, frame->index);
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
     mPostPass->record(cmd, frame->target, settings.post);
     mFrames->endPass(*frame, uint32_t(PassId::Post));
@@ -300,17 +372,73 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mFrames->endPass(*frame, uint32_t(PassId::Overlay));
     }
     if (capture.display && capture.includeUi) readback.recordDisplay(cmd, frame->target);
-    if (capture.hdr) readback.recordHdr(cmd, mScenePass->hdr());
+    if (capture.hdr) readback.recordHdr(cmd, mTargets->hdr());
     if (mSwapchain)
         transitionImage(cmd, frame->target.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
-    mFrames->end(*frame, readback.pending() || capture.vertexPositions > 0);
+    const bool wait = readback.pending() || capture.vertexPositions > 0 || capture.countLights;
+    mFrames->end(*frame, wait);
     if (capture.vertexPositions) mCapturedPositions = mFrameResources->capturedPositions(capture.vertexPositions);
     if (capture.display) mCapturedDisplay = readback.display();
     if (capture.hdr) mCapturedHdr = readback.hdr();
+    if (capture.countLights) {
+        const LightCounterValues done = mLightBuffers->counters(frame->index);
+        mLightStats.lightsPerPixel = double(done.evaluated) / double(uint64_t(extent.width) * extent.height);
+        mLightStats.lightOverflowCells = done.overflowCells;
+        mLightStats.lightMaxPerCell = done.maxCellCount;
+    }
     mFramesRendered++;
     return true;
+}
+
+void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const SceneView& view,
+                                const RenderSettings& settings, bool shadowsOn, bool countLights) {
+    VkCommandBuffer cmd = frame.cmd;
+    VkDescriptorSet frameSet = mFrameResources->frameSet(frame.index);
+    SceneConstants base{.debugView = uint32_t(std::clamp(settings.debugView, 0, 7)),
+                        .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 3)),
+                        .shadows = shadowsOn ? 1u : 0u,
+                        .countLights = countLights ? 1u : 0u};
+    ScenePassInput input;
+    input.opaque = base;
+    input.opaque.lightMode = plan.opaqueMode;
+    input.other = base;
+    input.other.lightMode = plan.blendedMode;
+    auto timed = [&](PassId pass, auto&& record) {
+        mFrames->beginPass(frame, uint32_t(pass));
+        record();
+        mFrames->endPass(frame, uint32_t(pass));
+    };
+    switch (plan.pipeline) {
+    case LightPipeline::ForwardPlus:
+        timed(PassId::Prepass, [&] {
+            mGeometryPass->record(cmd, MaterialPass::DepthOnly, base, view, *mTargets, *mManager, frameSet, mDrawCalls);
+        });
+        timed(PassId::LightCull, [&] { mLightCull->recordTiles(cmd, frameSet, *mTargets, plan.cellsX, plan.cellsY); });
+        input.depthWritten = true;
+        input.opaque.depthPrepassed = true;
+        break;
+    case LightPipeline::Clustered:
+        timed(PassId::LightCull, [&] { mLightCull->recordClusters(cmd, frameSet, *mTargets); });
+        break;
+    case LightPipeline::Deferred: {
+        timed(PassId::Prepass, [&] {
+            mGeometryPass->record(cmd, MaterialPass::GBuffer, base, view, *mTargets, *mManager, frameSet, mDrawCalls);
+        });
+        bool lit = false;
+        timed(PassId::Lighting, [&] { lit = mDeferred->record(cmd, base, frameSet, *mTargets); });
+        input.depthWritten = true;
+        input.colorWritten = lit;
+        input.skipDeferrable = lit;
+        input.opaque.depthPrepassed = true; // if lighting failed, shade the G-buffer's geometry forward
+        break;
+    }
+    default: break;
+    }
+    timed(PassId::Scene, [&] {
+        mScenePass->record(cmd, view, settings, input, *mTargets, *mManager, frameSet, mDrawCalls);
+    });
 }
 
 } // namespace penumbra

@@ -26,7 +26,22 @@ VkCullModeFlags toVk(CullMode c) {
 }
 
 PipelineKey specialized(PipelineKey key, const SceneConstants& c, const MaterialDesc& d) {
-    key.specialization = {c.debugView, c.pcfRadius, c.shadows, d.albedoTexture ? 1u : 0u};
+    key.specialization = {c.debugView, c.pcfRadius, c.shadows, d.albedoTexture ? 1u : 0u, c.lightMode, c.countLights};
+    if (c.pass == MaterialPass::DepthOnly) {
+        key.fragmentShader.clear();
+        key.colorFormats.clear();
+        key.alphaBlend = false;
+        key.name += ".depth";
+    } else if (c.pass == MaterialPass::GBuffer) {
+        key.fragmentShader = "gbuffer.frag";
+        key.colorFormats = {kGBufferFormat, kGBufferFormat};
+        key.alphaBlend = false;
+        key.name += ".gbuffer";
+    }
+    if (c.depthPrepassed && key.depthWrite) {
+        key.depthWrite = false;
+        key.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    }
     return key;
 }
 
@@ -249,6 +264,7 @@ Result<MaterialHandle> ResourceManager::createMaterial(const MaterialDesc& desc)
     GpuMaterial m;
     m.desc = desc;
     m.key = key;
+    m.deferrable = desc.fragmentShader == "scene.frag" && desc.blend == BlendMode::Opaque;
     // Build the default variant now, so a shader error is reported when the material is created.
     const SceneConstants defaults;
     auto pipeline = mPipelines.acquire(specialized(key, defaults, desc));

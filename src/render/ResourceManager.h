@@ -31,19 +31,33 @@ struct GpuTexture {
     GpuImage image;
 };
 
-// Frame-level specialization constants of scene-pass shaders (constant_id 0..2); constant 3 is
-// the material's own "textured" flag. Compiling them in removes per-pixel branches, which
+inline constexpr VkFormat kGBufferFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+
+// Which variant of a material a scene-pass step draws with.
+enum class MaterialPass : uint32_t {
+    Color,     // shaded into the HDR target
+    DepthOnly, // the Forward+ depth pre-pass (no fragment shader)
+    GBuffer,   // the deferred G-buffer (gbuffer.frag, two RGBA16F targets)
+};
+
+// Frame-level specialization constants of scene-pass shaders (constant_id 0..2, 4, 5); constant 3
+// is the material's own "textured" flag. Compiling them in removes per-pixel branches, which
 // software rasterizers such as lavapipe execute on both sides.
 struct SceneConstants {
     uint32_t debugView = 0;
     uint32_t pcfRadius = 1;
     uint32_t shadows = 1;
+    uint32_t lightMode = 0;   // PENUMBRA_LIGHTS_*
+    uint32_t countLights = 0; // add up the lights evaluated per pixel
+    MaterialPass pass = MaterialPass::Color;
+    bool depthPrepassed = false; // depth already laid down: test LESS_OR_EQUAL, do not write
     bool operator==(const SceneConstants&) const = default;
 };
 
 struct GpuMaterial {
     MaterialDesc desc;
     PipelineKey key; // without specialization
+    bool deferrable = false; // shaded by scene.frag, so it has depth-only and G-buffer variants
     std::vector<std::pair<SceneConstants, uint32_t>> variants;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;

@@ -4,6 +4,7 @@
 #include "penumbra/core/Log.h"
 #include "penumbra/core/MeshData.h"
 #include "penumbra/core/Result.h"
+#include "penumbra/render/LightingProfile.h"
 #include "penumbra/render/Material.h"
 #include "penumbra/render/ResourceTypes.h"
 #include "penumbra/render/RenderSettings.h"
@@ -28,6 +29,13 @@ class ResourceManager;
 class FrameResources;
 class ShadowPass;
 class ScenePass;
+class SceneTargets;
+class GeometryPass;
+class LightCullPass;
+class DeferredLightingPass;
+class LightBuffers;
+struct Frame;
+struct LightPlan;
 class PostPass;
 class ImGuiOverlay;
 
@@ -40,9 +48,12 @@ struct RenderConfig {
     bool ui = false; // create the ImGui overlay (the caller owns the ImGui context)
     bool vsync = true;
     std::string shaderCacheDir; // empty: defaultShaderCacheDir()
+    std::vector<LightingProfile> lightingProfiles; // for render.pipeline=auto; empty: the built-in default
 };
 
-enum class PassId : uint32_t { Shadow = 0, Scene, Post, Overlay, Count };
+// Prepass: the Forward+ depth pre-pass or the deferred G-buffer; LightCull: tile or cluster
+// light lists; Lighting: deferred lighting.
+enum class PassId : uint32_t { Shadow = 0, Scene, Post, Overlay, Prepass, LightCull, Lighting, Count };
 const char* passName(PassId pass);
 
 struct RenderStats {
@@ -55,6 +66,13 @@ struct RenderStats {
     uint64_t shadowRenders = 0; // frames whose shadow map was (re)rendered
     uint64_t shaderCacheHits = 0;
     uint64_t shaderCompiles = 0;
+    // Point and spot lights of the most recent frame.
+    LightPipeline lightPipeline = LightPipeline::Forward; // what ran (auto resolved)
+    uint32_t lightCount = 0;
+    uint32_t lightListCapacity = 0;  // indices per tile or cluster list
+    uint32_t lightOverflowCells = 0; // cells over capacity in the last completed frame (they used every light)
+    uint32_t lightMaxPerCell = 0;
+    double lightsPerPixel = -1.0;    // lights evaluated per pixel in the last counting frame; < 0: none yet
 };
 
 // What renderFrame() should copy back to the CPU (slow: it waits for the frame to finish).
@@ -63,6 +81,7 @@ struct CaptureRequest {
     bool hdr = false;     // the linear HDR scene target
     bool includeUi = false;
     uint32_t vertexPositions = 0; // read back this many positions written by water_capture.vert
+    bool countLights = false;     // count lights evaluated per pixel (RenderStats::lightsPerPixel)
 };
 
 // All Vulkan lives behind this class: device, frames in flight, resources and the fixed pass
@@ -120,6 +139,9 @@ private:
     RenderContext(const RenderConfig& config, Log& log);
     Status init();
     void captureImages(const CaptureRequest& capture);
+    // Records the passes between the shadow map and post processing for the frame's light pipeline.
+    void recordScene(const Frame& frame, const LightPlan& plan, const SceneView& view, const RenderSettings& settings,
+                     bool shadowsOn, bool countLights);
 
     RenderConfig mConfig;
     Log& mLog;
@@ -133,7 +155,13 @@ private:
     std::unique_ptr<ResourceManager> mManager;
     std::unique_ptr<FrameResources> mFrameResources;
     std::unique_ptr<ShadowPass> mShadowPass;
+    std::unique_ptr<SceneTargets> mTargets;
     std::unique_ptr<ScenePass> mScenePass;
+    std::unique_ptr<GeometryPass> mGeometryPass;
+    std::unique_ptr<LightCullPass> mLightCull;
+    std::unique_ptr<DeferredLightingPass> mDeferred;
+    std::unique_ptr<LightBuffers> mLightBuffers;
+    LightingProfile mLightingProfile;
     std::unique_ptr<PostPass> mPostPass;
     std::unique_ptr<ImGuiOverlay> mOverlay;
     Image8 mCapturedDisplay;
@@ -143,6 +171,8 @@ private:
     uint64_t mDrawCalls = 0;
     uint64_t mShadowRenders = 0;
     uint64_t mShadowKey = 0; // what the current shadow map shows; 0 = nothing valid
+    uint32_t mCellCapacity = 64;
+    RenderStats mLightStats;  // the light fields of stats()
 };
 
 } // namespace penumbra

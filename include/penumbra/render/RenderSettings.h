@@ -9,7 +9,10 @@
 namespace penumbra {
 
 enum class ToneMapper : int { Aces = 0, Reinhard = 1, None = 2, Hable = 3, Neutral = 4 };
-enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace, ShadowMap };
+enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace, ShadowMap, LightCount };
+// How point and spot lights are gathered; every one evaluates the same lighting function.
+enum class LightPipeline : int { Auto = 0, Forward, ForwardPlus, Deferred, Clustered };
+const char* lightPipelineName(LightPipeline p);
 
 struct SunSettings {
     float azimuthDeg = 120.0f;  // 0 = toward +Z, 90 = toward +X
@@ -53,6 +56,16 @@ struct SkySettings {
     float glowExponent = 24.0f;
 };
 
+struct LightingSettings {
+    int pipeline = static_cast<int>(LightPipeline::Auto); // auto: chosen per light count from the device profile
+};
+
+// The `lights` demo scene.
+struct LightsSceneSettings {
+    int count = 256;      // animated point and spot lights
+    bool animate = true;
+};
+
 // Every value the editor and `--set` can change. Plain data; the ParameterRegistry binds keys to it.
 struct RenderSettings {
     SunSettings sun;
@@ -60,6 +73,8 @@ struct RenderSettings {
     PostSettings post;
     SkySettings sky;
     WaterSettings water;
+    LightingSettings lighting;
+    LightsSceneSettings lights;
     int debugView = static_cast<int>(DebugView::None);
     bool vsync = true;
 };

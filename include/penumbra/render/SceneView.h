@@ -15,6 +15,19 @@ struct DrawItem {
     bool castShadows = true;
 };
 
+// A point light, or a spot light when `spot` is set. Radiance at distance d is
+// radiance * clamp(1 - (d / range)^4, 0, 1)^2 / (d^2 + 1), times for spots
+// smoothstep(cosOuter, cosInner, dot(direction, -toLight)).
+struct LocalLight {
+    glm::vec3 position{0.0f};
+    float range = 10.0f;
+    glm::vec3 radiance{1.0f}; // colour * intensity
+    bool spot = false;
+    glm::vec3 direction{0.0f, -1.0f, 0.0f}; // unit, the way a spot shines
+    float cosInner = 0.95f;
+    float cosOuter = 0.9f;
+};
+
 // What one frame draws, extracted from the HierarchyContext; the renderer keeps no scene state.
 struct SceneView {
     glm::mat4 view{1.0f};
@@ -23,7 +36,10 @@ struct SceneView {
     glm::vec3 sunDirection{0.0f, 1.0f, 0.0f}; // toward the sun
     glm::vec3 sunColor{1.0f};
     float sunIntensity = 1.0f;
+    float nearPlane = 0.05f; // of proj
+    float farPlane = 500.0f;
     std::vector<DrawItem> draws;
+    std::vector<LocalLight> lights;
     glm::vec3 boundsMin{0.0f}; // world bounds of the shadow casters and receivers
     glm::vec3 boundsMax{0.0f};
     double time = 0.0;

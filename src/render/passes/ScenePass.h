@@ -2,44 +2,36 @@
 #pragma once
 #include "penumbra/render/RenderSettings.h"
 #include "penumbra/render/SceneView.h"
-#include "render/vulkan/GpuResources.h"
+#include "render/ResourceManager.h"
 
 namespace penumbra {
 
 class FrameResources;
 class PipelineCache;
-class ResourceManager;
-class VulkanDevice;
+class SceneTargets;
 
-// Opaque geometry with Blinn-Phong and the shadowed sun into an RGBA16F HDR target with depth,
-// then the sky where nothing was drawn. Leaves the HDR image in SHADER_READ_ONLY_OPTIMAL.
+// How the scene pass continues what earlier steps of the frame did.
+struct ScenePassInput {
+    bool colorWritten = false; // deferred lighting filled the HDR target (COLOR_ATTACHMENT_OPTIMAL)
+    bool depthWritten = false; // a geometry pass laid down depth (DEPTH_STENCIL_READ_ONLY_OPTIMAL)
+    bool skipDeferrable = false; // deferred: opaque scene.frag materials are already shaded
+    SceneConstants opaque;       // opaque scene.frag materials
+    SceneConstants other;        // every other material (blended ones, custom shaders)
+};
+
+// Shaded geometry (Blinn-Phong sun with shadows plus point and spot lights) into the RGBA16F HDR
+// target: opaque draws, the sky where nothing was drawn, then blended surfaces back to front.
+// Leaves the HDR image in SHADER_READ_ONLY_OPTIMAL.
 class ScenePass {
 public:
-    static constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-    static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+    ScenePass(PipelineCache& pipelines, FrameResources& frame);
 
-    ScenePass(VulkanDevice& device, GpuResources& resources, PipelineCache& pipelines, FrameResources& frame,
-              VkExtent2D extent);
-    ~ScenePass();
-    ScenePass(const ScenePass&) = delete;
-    ScenePass& operator=(const ScenePass&) = delete;
-
-    VkExtent2D extent() const { return mHdr.desc.extent; }
-    // Recreates the targets; no frame may be in flight.
-    void resize(VkExtent2D extent);
-    void record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings, bool shadowsOn,
-                ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls);
-    const GpuImage& hdr() const { return mHdr; }
+    void record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings, const ScenePassInput& input,
+                SceneTargets& targets, ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls);
 
 private:
-    void createTargets(VkExtent2D extent);
-
-    VulkanDevice& mDevice;
-    GpuResources& mResources;
     PipelineCache& mPipelines;
     FrameResources& mFrame;
-    GpuImage mHdr;
-    GpuImage mDepth;
     uint32_t mSkyPipeline = 0;
 };
 

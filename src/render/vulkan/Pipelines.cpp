@@ -120,6 +120,29 @@ VkPipeline createGraphicsPipeline(VulkanDevice& device, const GraphicsPipelineDe
     return pipeline;
 }
 
+VkPipeline createComputePipeline(VulkanDevice& device, const std::vector<uint32_t>& spirv, VkPipelineLayout layout,
+                                 const std::vector<uint32_t>& specialization, const std::string& name) {
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < specialization.size(); ++i) entries.push_back({i, i * 4u, 4u});
+    const VkSpecializationInfo spec{.mapEntryCount = static_cast<uint32_t>(entries.size()),
+                                    .pMapEntries = entries.data(),
+                                    .dataSize = specialization.size() * 4,
+                                    .pData = specialization.data()};
+    VkShaderModule module = createShaderModule(device, spirv, name + ".comp");
+    VkComputePipelineCreateInfo ci{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+                                   .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                             .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                                             .module = module,
+                                             .pName = "main",
+                                             .pSpecializationInfo = entries.empty() ? nullptr : &spec},
+                                   .layout = layout};
+    VkPipeline pipeline;
+    VK_CHECK(vkCreateComputePipelines(device.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline));
+    device.setName(pipeline, VK_OBJECT_TYPE_PIPELINE, name);
+    vkDestroyShaderModule(device.device(), module, nullptr);
+    return pipeline;
+}
+
 void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent) {
     const VkViewport vp{0, 0, float(extent.width), float(extent.height), 0, 1};
     const VkRect2D scissor{{0, 0}, extent};
@@ -190,6 +213,17 @@ void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkI
                            .dstBinding = binding,
                            .descriptorCount = 1,
                            .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           .pImageInfo = &info};
+    vkUpdateDescriptorSets(device.device(), 1, &w, 0, nullptr);
+}
+
+void writeStorageImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view) {
+    VkDescriptorImageInfo info{VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
+    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                           .dstSet = set,
+                           .dstBinding = binding,
+                           .descriptorCount = 1,
+                           .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                            .pImageInfo = &info};
     vkUpdateDescriptorSets(device.device(), 1, &w, 0, nullptr);
 }

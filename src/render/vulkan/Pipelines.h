@@ -33,6 +33,9 @@ struct GraphicsPipelineDesc {
 };
 
 VkPipeline createGraphicsPipeline(VulkanDevice& device, const GraphicsPipelineDesc& desc);
+// `specialization` as for graphics pipelines.
+VkPipeline createComputePipeline(VulkanDevice& device, const std::vector<uint32_t>& spirv, VkPipelineLayout layout,
+                                 const std::vector<uint32_t>& specialization, const std::string& name);
 // Dynamic viewport and scissor covering the whole render area.
 void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent);
 VkShaderModule createShaderModule(VulkanDevice& device, const std::vector<uint32_t>& spirv, const std::string& name);
@@ -60,6 +63,7 @@ void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkI
                 VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 void writeStorageBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
                         VkDeviceSize size);
+void writeStorageImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view);
 void writeUniformBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
                         VkDeviceSize size);
 

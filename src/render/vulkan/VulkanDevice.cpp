@@ -70,7 +70,8 @@ bool deviceSuitable(VkPhysicalDevice pd, bool needSwapchain) {
     VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13};
     vkGetPhysicalDeviceFeatures2(pd, &f2);
-    if (!f13.dynamicRendering || !f13.synchronization2) return false;
+    // maintenance4: glslang's SPIR-V 1.6 compute shaders declare their group size with LocalSizeId.
+    if (!f13.dynamicRendering || !f13.synchronization2 || !f13.maintenance4) return false;
     if (!needSwapchain) return true;
     uint32_t count = 0;
     vkEnumerateDeviceExtensionProperties(pd, nullptr, &count, nullptr);
@@ -236,13 +237,15 @@ void VulkanDevice::createLogicalDevice() {
     vkGetPhysicalDeviceFeatures(mPhysical, &supported);
     VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
                                          .synchronization2 = VK_TRUE,
-                                         .dynamicRendering = VK_TRUE};
+                                         .dynamicRendering = VK_TRUE,
+                                         .maintenance4 = VK_TRUE};
     VkPhysicalDeviceVulkan12Features f12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, .pNext = &f13};
     VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f12};
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
     features.features.fillModeNonSolid = supported.fillModeNonSolid;
     features.features.depthClamp = supported.depthClamp;
     features.features.vertexPipelineStoresAndAtomics = supported.vertexPipelineStoresAndAtomics;
+    features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
     std::vector<const char*> exts;
     if (mSurface) exts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     VkDeviceCreateInfo ci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+#ifndef PENUMBRA_LIGHTS_GLSL
+#define PENUMBRA_LIGHTS_GLSL
+// Point and spot lights, their light grid and the one lighting function every pipeline uses.
+// Needs common.glsl (frame). Define PENUMBRA_WRITES_GRID before including to write the grid.
+
+#ifdef PENUMBRA_WRITES_GRID
+#define PENUMBRA_GRID_ACCESS
+#else
+#define PENUMBRA_GRID_ACCESS readonly
+#endif
+
+layout(std430, set = 0, binding = 6) readonly buffer Lights { GpuLight lights[]; };
+// grid[0 .. cells) = how many lights touch each cell (the true count, also when over capacity);
+// then `capacity` light indices per cell.
+layout(std430, set = 0, binding = 7) PENUMBRA_GRID_ACCESS buffer LightGrid { uint grid[]; };
+layout(std430, set = 0, binding = 8) buffer LightCounters {
+    uint overflowCells; // cells whose list did not fit (they fall back to every light)
+    uint maxCellCount;
+    uint pad0;
+    uint pad1;
+    uint evaluated[PENUMBRA_EVAL_COUNTERS]; // lights evaluated, summed over pixels (counting variants only)
+} counters;
+
+uint lightCount() { return uint(frame.lightInfo.x); }
+uint cellCapacity() { return uint(frame.lightInfo.w); }
+uint cellLight(uint cell, uint k) { return grid[uint(frame.gridInfo.x) + cell * cellCapacity() + k]; }
+
+// Radiance reflected toward v by one light, Blinn-Phong as the sun's: the windowed inverse-square
+// falloff clamp(1 - (d/range)^4, 0, 1)^2 / (d^2 + 1), exactly zero at and beyond the range (so
+// culling by range changes nothing), and for spots smoothstep(cosOuter, cosInner, cos angle).
+vec3 evalLocalLight(GpuLight light, vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, float shininess) {
+    float range = light.positionRange.w;
+    vec3 toLight = light.positionRange.xyz - p;
+    float d2 = dot(toLight, toLight);
+    if (!(range > 0.0) || d2 >= range * range || d2 <= 0.0) return vec3(0.0);
+    float d = sqrt(d2);
+    vec3 l = toLight / d;
+    float ndl = dot(n, l);
+    if (ndl <= 0.0) return vec3(0.0);
+    float r2 = d2 / (range * range);
+    float window = clamp(1.0 - r2 * r2, 0.0, 1.0);
+    float scale = window * window / (d2 + 1.0);
+    if (light.color.w >= -1.0) { // spot
+        float c = dot(light.direction.xyz, -l);
+        float cosOuter = light.color.w, cosInner = light.direction.w;
+        if (cosInner > cosOuter) {
+            float x = clamp((c - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
+            scale *= x * x * (3.0 - 2.0 * x);
+        } else if (c < cosOuter) {
+            return vec3(0.0);
+        }
+    }
+    vec3 h = normalize(l + v);
+    float spec = specStrength * pow(max(dot(n, h), 0.0), shininess);
+    return light.color.rgb * scale * (albedo * ndl + spec);
+}
+
+bool lightReaches(GpuLight light, vec3 p) {
+    vec3 toLight = light.positionRange.xyz - p;
+    float range = light.positionRange.w;
+    return range > 0.0 && dot(toLight, toLight) < range * range;
+}
+
+// Positive distance in front of the camera.
+float viewDepth(vec3 worldPos) { return -(frame.view * vec4(worldPos, 1.0)).z; }
+
+uint clusterSlice(float depth) {
+    float s = floor(log(max(depth, frame.clusterInfo.x) / frame.clusterInfo.x) * frame.clusterInfo.z);
+    return uint(clamp(s, 0.0, float(frame.gridInfo.y - 1)));
+}
+
+// Cell of a pixel (window coordinates) at a view depth in the clustered grid.
+uint clusterCell(vec2 fragCoord, float depth) {
+    vec2 size = vec2(frame.debug.yz);
+    uint x = min(uint(fragCoord.x * float(PENUMBRA_CLUSTERS_X) / size.x), uint(PENUMBRA_CLUSTERS_X - 1));
+    uint y = min(uint(fragCoord.y * float(PENUMBRA_CLUSTERS_Y) / size.y), uint(PENUMBRA_CLUSTERS_Y - 1));
+    return (clusterSlice(depth) * PENUMBRA_CLUSTERS_Y + y) * PENUMBRA_CLUSTERS_X + x;
+}
+
+uint tileCell(vec2 fragCoord) {
+    uvec2 t = uvec2(fragCoord) / uint(PENUMBRA_TILE_SIZE);
+    return t.y * uint(frame.lightInfo.y) + t.x;
+}
+
+// Heat-map colour for a light count: black at 0, then blue, green, yellow, red at 64 and above.
+vec3 lightCountColor(uint count) {
+    if (count == 0u) return vec3(0.0);
+    float x = clamp(log2(float(count)) / 6.0, 0.0, 1.0);
+    vec3 c = x < 0.33 ? mix(vec3(0, 0, 1), vec3(0, 1, 0), x / 0.33)
+           : x < 0.66 ? mix(vec3(0, 1, 0), vec3(1, 1, 0), (x - 0.33) / 0.33)
+                      : mix(vec3(1, 1, 0), vec3(1, 0, 0), (x - 0.66) / 0.34);
+    return c * 4.0; // survives tone mapping at exposure 0
+}
+#endif

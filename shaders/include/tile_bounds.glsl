@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#ifndef PENUMBRA_TILE_BOUNDS_GLSL
+#define PENUMBRA_TILE_BOUNDS_GLSL
+// For 16x16 compute groups over the screen (one group per tile). Needs culling.glsl.
+
+shared uint sMinDepthBits;
+shared uint sMaxDepthBits;
+shared uint sTileLights;
+
+// Every invocation of the group must call this with its pixel's depth (1 = nothing drawn) and
+// `inside` false for pixels off the screen. Returns false when no pixel of the tile holds
+// geometry; otherwise the view-space box of the tile's frustum between its nearest and farthest
+// depth. Also zeroes sTileLights.
+bool tileBounds(float depth, bool inside, out vec3 lo, out vec3 hi) {
+    if (gl_LocalInvocationIndex == 0u) {
+        sMinDepthBits = 0x7f800000u; // +inf: depths are non-negative, so their bits order as floats
+        sMaxDepthBits = 0u;
+        sTileLights = 0u;
+    }
+    barrier();
+    if (inside && depth < 1.0) {
+        atomicMin(sMinDepthBits, floatBitsToUint(depth));
+        atomicMax(sMaxDepthBits, floatBitsToUint(depth));
+    }
+    barrier();
+    lo = vec3(0.0);
+    hi = vec3(0.0);
+    if (sMinDepthBits > sMaxDepthBits) return false;
+    vec2 p0 = vec2(gl_WorkGroupID.xy * uint(PENUMBRA_TILE_SIZE));
+    vec2 p1 = min(p0 + float(PENUMBRA_TILE_SIZE), vec2(frame.debug.yz));
+    frustumPieceBounds(p0, p1, linearDepth(uintBitsToFloat(sMinDepthBits)), linearDepth(uintBitsToFloat(sMaxDepthBits)),
+                       lo, hi);
+    return true;
+}
+#endif

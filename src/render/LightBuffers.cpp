@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+#include "render/LightBuffers.h"
+
+#include "render/FrameResources.h"
+#include "render/vulkan/Pipelines.h"
+#include "render/vulkan/VulkanDevice.h"
+
+#include "interop.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+namespace penumbra {
+namespace {
+
+constexpr uint32_t kMinLightCapacity = 256;
+constexpr VkDeviceSize kCounterWords = 4 + PENUMBRA_EVAL_COUNTERS;
+
+gpu::GpuLight toGpu(const LocalLight& l) {
+    gpu::GpuLight g{};
+    g.positionRange = glm::vec4(l.position, l.range);
+    g.color = glm::vec4(l.radiance, l.spot ? std::clamp(l.cosOuter, -1.0f, 1.0f) : -2.0f);
+    g.direction = glm::vec4(l.direction, l.cosInner);
+    return g;
+}
+
+} // namespace
+
+LightBuffers::LightBuffers(VulkanDevice& device, GpuResources& resources, FrameResources& frame)
+    : mDevice(device), mResources(resources), mFrame(frame) {
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) {
+        PerFrame& f = mFrames[i];
+        f.counters = resources.createBuffer(kCounterWords * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                            MemoryUsage::Readback, "penumbra.lights.counters" + std::to_string(i));
+        std::memset(f.counters.mapped(), 0, kCounterWords * 4);
+        writeStorageBuffer(device, frame.frameSet(i), 8, f.counters.buffer, kCounterWords * 4);
+        allocateLights(i, kMinLightCapacity);
+    }
+    resizeGrid(1, 1);
+}
+
+LightBuffers::~LightBuffers() {
+    for (PerFrame& f : mFrames) {
+        mResources.destroyNow(f.staging);
+        mResources.destroyNow(f.lights);
+        mResources.destroyNow(f.counters);
+    }
+    mResources.destroyNow(mGrid);
+}
+
+void LightBuffers::allocateLights(uint32_t index, uint32_t capacity) {
+    PerFrame& f = mFrames[index];
+    // Called only for a slot whose fence was waited on: nothing still reads the old buffers.
+    mResources.destroyNow(f.staging);
+    mResources.destroyNow(f.lights);
+    const VkDeviceSize bytes = VkDeviceSize(capacity) * sizeof(gpu::GpuLight);
+    const std::string n = "penumbra.lights" + std::to_string(index);
+    f.staging = mResources.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload, n + ".staging");
+    f.lights = mResources.createBuffer(bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       MemoryUsage::GpuOnly, n);
+    f.capacity = capacity;
+    writeStorageBuffer(mDevice, mFrame.frameSet(index), 6, f.lights.buffer, bytes);
+}
+
+LightCounterValues LightBuffers::counters(uint32_t index) const {
+    const auto* w = static_cast<const uint32_t*>(mFrames[index].counters.mapped());
+    LightCounterValues v;
+    v.overflowCells = w[0];
+    v.maxCellCount = w[1];
+    for (uint32_t i = 0; i < PENUMBRA_EVAL_COUNTERS; ++i) v.evaluated += w[4 + i];
+    return v;
+}
+
+void LightBuffers::record(VkCommandBuffer cmd, uint32_t index, const std::vector<LocalLight>& lights) {
+    PerFrame& f = mFrames[index];
+    if (lights.size() > f.capacity) {
+        uint32_t capacity = f.capacity;
+        while (capacity < lights.size()) capacity *= 2;
+        allocateLights(index, capacity);
+    }
+    // Earlier frames' shader reads of the counters and lights come before this frame's writes.
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vkCmdFillBuffer(cmd, f.counters.buffer, 0, kCounterWords * 4, 0);
+    if (!lights.empty()) {
+        auto* dst = static_cast<gpu::GpuLight*>(f.staging.mapped());
+        for (size_t i = 0; i < lights.size(); ++i) dst[i] = toGpu(lights[i]);
+        const VkBufferCopy copy{0, 0, lights.size() * sizeof(gpu::GpuLight)};
+        vkCmdCopyBuffer(cmd, f.staging.buffer, f.lights.buffer, 1, &copy);
+    }
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
+void LightBuffers::recordHostRead(VkCommandBuffer cmd, uint32_t) {
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
+
+bool LightBuffers::gridTooSmall(uint32_t cells, uint32_t capacity) const {
+    return uint64_t(cells) * (1ull + capacity) > mGridWords;
+}
+
+void LightBuffers::resizeGrid(uint32_t cells, uint32_t capacity) {
+    mResources.destroyNow(mGrid);
+    mGridWords = uint64_t(cells) * (1ull + capacity);
+    mGrid = mResources.createBuffer(mGridWords * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::GpuOnly,
+                                    "penumbra.lights.grid");
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) writeStorageBuffer(mDevice, mFrame.frameSet(i), 7, mGrid.buffer, mGridWords * 4);
+}
+
+void LightBuffers::recordGridReuse(VkCommandBuffer cmd) {
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
+} // namespace penumbra

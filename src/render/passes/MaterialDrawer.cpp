@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+#include "render/passes/MaterialDrawer.h"
+
+#include "render/PipelineCache.h"
+
+#include "interop.h"
+
+namespace penumbra {
+
+bool MaterialDrawer::draw(const DrawItem& d, const SceneConstants& constants) {
+    const GpuMesh* mesh = mResources.mesh(d.mesh);
+    const GpuMaterial* material = mResources.material(d.material);
+    if (!mesh || !material) return false;
+    // A material whose texture was destroyed would sample a dead image: skip it.
+    if (material->desc.albedoTexture && !mResources.texture(material->desc.albedoTexture)) return false;
+    auto variant = mResources.pipelineFor(d.material, constants);
+    if (!variant) return false;
+    VkPipeline pipeline = mPipelines.get(*variant);
+    if (pipeline != mBound) {
+        vkCmdBindPipeline(mCmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        mBound = pipeline;
+    }
+    vkCmdBindDescriptorSets(mCmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mLayout, 1, 1, &material->set, 0, nullptr);
+    const MaterialDesc& m = material->desc;
+    gpu::DrawPush push{};
+    push.model = d.world;
+    push.baseColor = m.baseColor;
+    push.material = {m.specularStrength, m.shininess, m.albedoTexture ? 1.0f : 0.0f, m.emissive};
+    vkCmdPushConstants(mCmd, mLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+    VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(mCmd, 0, 1, &mesh->vertices.buffer, &offset);
+    vkCmdBindIndexBuffer(mCmd, mesh->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(mCmd, mesh->indexCount, 1, 0, 0, 0);
+    mDrawCalls++;
+    return true;
+}
+
+} // namespace penumbra
