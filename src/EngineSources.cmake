@@ -77,6 +77,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowBiasExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsExperiment.cpp
 )
 
 # The only files that include GLFW (and ImGui's GLFW backend).

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #ifndef PENUMBRA_GBUFFER_GLSL
 #define PENUMBRA_GBUFFER_GLSL
-// G-buffer of the deferred pipeline (both RGBA16F):
-//   0: rgb albedo (linear), a = specular strength
-//   1: xy octahedral unit normal, z = shininess, w = emissive scale
+// G-buffer of the deferred pipeline:
+//   0 (RGBA16F): rgb albedo (linear), a = specular strength
+//   1 (RGBA32F): xy octahedral unit normal, z = shininess, w = emissive scale
 // with depth from the scene's depth buffer.
 
 vec2 signNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }

@@ -68,7 +68,8 @@ int App::init() {
                         .validation = mOptions.validation,
                         .deviceSubstring = mOptions.device,
                         .ui = ui,
-                        .vsync = mSettings.vsync};
+                        .vsync = mSettings.vsync,
+                        .lightingProfiles = loadInstalledLightingProfiles(mLog)};
     auto render = RenderContext::create(config, mLog);
     if (!render) {
         std::fprintf(stderr, "penumbra: %s\n", render.error().message.c_str());
@@ -236,6 +237,11 @@ void App::reportTimings() const {
         else std::printf("  gpu %-8s median %.3f ms (%zu frames)\n", passName(PassId(p)), median(v), v.size());
     }
     const RenderStats s = mRender->stats();
+    std::printf("  point/spot lights: %u via %s", s.lightCount, lightPipelineName(s.lightPipeline));
+    if (s.lightListCapacity > 0)
+        std::printf(" (lists of %u, most lights in one cell %u, %u cells overflowed)", s.lightListCapacity,
+                    s.lightMaxPerCell, s.lightOverflowCells);
+    std::printf("\n");
     std::printf("  shadow map rendered in %llu of %zu frames (static shadows are cached; --set shadow.cache=false)\n",
                 static_cast<unsigned long long>(mRender->stats().shadowRenders), mCpuMs.size());
     std::printf("  device memory %.1f MiB used, %.1f MiB reserved; shaders: %llu from cache, %llu compiled\n",

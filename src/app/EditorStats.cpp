@@ -40,6 +40,11 @@ void EditorStats::draw(const EditorRect& rect, const UiFrameInput& in, double ui
             ImGui::PopID();
         }
         ImGui::Text("GPU total   %7.3f ms", in.stats->gpuTotalMs);
+        const RenderStats& st = *in.stats;
+        ImGui::Text("lights %u via %s", st.lightCount, lightPipelineName(st.lightPipeline));
+        if (st.lightListCapacity > 0)
+            ImGui::Text("  lists: %u per cell, max %u, %u overflowed", st.lightListCapacity, st.lightMaxPerCell,
+                        st.lightOverflowCells);
         ImGui::Text("device memory %.1f / %.1f MiB", in.stats->deviceMemoryUsed / 1048576.0,
                     in.stats->deviceMemoryReserved / 1048576.0);
     }

@@ -56,7 +56,8 @@ SceneView BenchContext::view(Entity camera, double time) {
 SceneView BenchContext::measure(Entity camera, BenchRow& row, const CaptureRequest& capture, double time) {
     using Clock = std::chrono::steady_clock;
     const SceneView v = view(camera, time);
-    std::array<std::vector<double>, 4> gpu;
+    static_assert(kBenchPasses == size_t(PassId::Count));
+    std::array<std::vector<double>, kBenchPasses> gpu;
     std::vector<double> total, cpu;
     // Timestamps arrive up to kFramesInFlight frames late: the warm-up absorbs that lag.
     for (int i = 0; i < mOptions.warmupFrames; ++i) mRender.renderFrame(v, mSettings);
@@ -66,7 +67,7 @@ SceneView BenchContext::measure(Entity camera, BenchRow& row, const CaptureReque
         cpu.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         const RenderStats s = mRender.stats();
         double sum = 0.0;
-        for (size_t p = 0; p < 4; ++p) {
+        for (size_t p = 0; p < kBenchPasses; ++p) {
             if (s.gpuMs[p] >= 0.0) {
                 gpu[p].push_back(s.gpuMs[p]);
                 sum += s.gpuMs[p];
@@ -75,7 +76,7 @@ SceneView BenchContext::measure(Entity camera, BenchRow& row, const CaptureReque
         total.push_back(sum);
     }
     mRender.waitIdle();
-    for (size_t p = 0; p < 4; ++p) {
+    for (size_t p = 0; p < kBenchPasses; ++p) {
         row.gpuMedianMs[p] = percentile(gpu[p], 0.5);
         row.gpuP95Ms[p] = percentile(gpu[p], 0.95);
     }
@@ -83,7 +84,8 @@ SceneView BenchContext::measure(Entity camera, BenchRow& row, const CaptureReque
     row.gpuTotalP95Ms = percentile(total, 0.95);
     row.cpuMedianMs = percentile(cpu, 0.5);
     row.cpuP95Ms = percentile(cpu, 0.95);
-    if (capture.display || capture.hdr || capture.vertexPositions) mRender.renderFrame(v, mSettings, capture);
+    if (capture.display || capture.hdr || capture.vertexPositions || capture.countLights)
+        mRender.renderFrame(v, mSettings, capture);
     return v;
 }
 

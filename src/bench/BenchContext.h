@@ -28,6 +28,8 @@ public:
     // Applies a case: registry keys go through ParameterRegistry::set; "x.*" keys are kept for
     // the experiment (caseValue()).
     Status applyCase(const std::vector<std::pair<std::string, std::string>>& settings);
+    // Sets one more parameter on top of the case (a scene's own settings, say).
+    Status set(const std::string& key, const std::string& value) { return mRegistry.set(key, value); }
     std::string caseValue(const std::string& key, const std::string& fallback = {}) const;
     float caseFloat(const std::string& key, float fallback) const;
 

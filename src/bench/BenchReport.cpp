@@ -13,7 +13,7 @@
 namespace penumbra {
 namespace {
 
-const char* kPasses[4] = {"shadow", "scene", "post", "overlay"};
+const char* kPasses[kBenchPasses] = {"shadow", "scene", "post", "overlay", "prepass", "lightcull", "lighting"};
 
 std::string csvField(const std::string& s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -70,7 +70,7 @@ Status writeBenchCsv(const std::string& path, const std::string& device, const s
                 if (rk == k) v = rv;
             out << ',' << csvField(v);
         }
-        for (size_t p = 0; p < 4; ++p) out << ',' << num(r.gpuMedianMs[p]) << ',' << num(r.gpuP95Ms[p]);
+        for (size_t p = 0; p < kBenchPasses; ++p) out << ',' << num(r.gpuMedianMs[p]) << ',' << num(r.gpuP95Ms[p]);
         out << ',' << num(r.gpuTotalMedianMs) << ',' << num(r.gpuTotalP95Ms) << ',' << num(r.cpuMedianMs) << ','
             << num(r.cpuP95Ms);
         for (const auto& k : metricKeys) out << ',' << num(r.metric(k));
@@ -103,8 +103,60 @@ std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows, const std::st
     return front;
 }
 
+namespace {
+
+std::string settingValue(const BenchRow& r, const std::string& key) {
+    for (const auto& [k, v] : r.settings)
+        if (k == key) return v;
+    return {};
+}
+
+// One line per value of chart.seriesKey: x = chart.xMetric (or the frame time), y = chart.yMetric.
+std::string writeSeries(const std::string& pngPath, const ChartSpec& chart, const std::vector<BenchRow>& rows,
+                        std::vector<std::string>& files) {
+    std::vector<std::string> values;
+    for (const BenchRow& r : rows)
+        if (std::find(values.begin(), values.end(), settingValue(r, chart.seriesKey)) == values.end())
+            values.push_back(settingValue(r, chart.seriesKey));
+    std::string plot = "plot ";
+    for (size_t i = 0; i < values.size(); ++i) {
+        std::vector<std::pair<double, double>> points;
+        for (const BenchRow& r : rows)
+            if (settingValue(r, chart.seriesKey) == values[i]) points.push_back({xValue(r, chart.xMetric), r.metric(chart.yMetric)});
+        std::sort(points.begin(), points.end());
+        const std::string path = pngPath + "." + std::to_string(i) + ".dat";
+        std::ofstream data(path);
+        for (auto [x, y] : points) data << x << ' ' << y << '\n';
+        files.push_back(path);
+        plot += std::string(i ? ", \\\n     " : "") + "'" + path + "' using 1:2 with linespoints lw 2 pt 7 title '" +
+                values[i] + "'";
+    }
+    return plot + "\n";
+}
+
+} // namespace
+
 Status writeBenchChart(const std::string& pngPath, const ChartSpec& chart, const std::string& device,
                        const std::vector<BenchRow>& rows) {
+    if (!chart.seriesKey.empty()) {
+        const std::string scriptPath = pngPath + ".gp";
+        std::vector<std::string> files;
+        const std::string plot = writeSeries(pngPath, chart, rows, files);
+        std::ofstream gp(scriptPath);
+        gp << "set terminal pngcairo size 1100,700 font 'sans,10'\n"
+           << "set output '" << pngPath << "'\n"
+           << "set title \"" << chart.title << "\\n" << device << "\"\n"
+           << "set xlabel \"" << chart.xLabel << "\"\nset ylabel \"" << chart.yLabel << "\"\n"
+           << "set grid\nset key top left\n" << (chart.logY ? "set logscale y\n" : "")
+           << (chart.logX ? "set logscale x 2\n" : "") << plot;
+        gp.close();
+        const int rc = std::system(("gnuplot '" + scriptPath + "' 2>&1").c_str());
+        if (rc != 0) return Error{"gnuplot failed (exit " + std::to_string(WEXITSTATUS(rc)) + ") for " + scriptPath};
+        std::error_code ec;
+        for (const std::string& f : files) std::filesystem::remove(f, ec);
+        std::filesystem::remove(scriptPath, ec);
+        return {};
+    }
     const std::string dataPath = pngPath + ".dat", frontPath = pngPath + ".front.dat", scriptPath = pngPath + ".gp";
     {
         std::ofstream data(dataPath), front(frontPath);

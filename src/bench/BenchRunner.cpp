@@ -41,6 +41,11 @@ int runOne(Experiment& experiment, const BenchOptions& options, Log& log, Render
             experiment.tearDown(context);
             return kExitUsage;
         }
+        if (const std::string why = experiment.skipReason(context); !why.empty()) {
+            std::printf("[%s %zu/%zu] %s: skipped: %s\n", experiment.name().c_str(), i + 1, cases.size(),
+                        describe(cases[i]).c_str(), why.c_str());
+            continue;
+        }
         BenchRow row;
         row.settings = cases[i];
         if (Status s = experiment.run(context, row); !s) {
@@ -98,7 +103,8 @@ int runBench(const BenchOptions& options, Log& log) {
         return kExitUsage;
     }
     RenderConfig config{.width = options.width, .height = options.height, .validation = options.validation,
-                        .deviceSubstring = options.device};
+                        .deviceSubstring = options.device,
+                        .lightingProfiles = loadInstalledLightingProfiles(log)};
     auto render = RenderContext::create(config, log);
     if (!render) {
         std::fprintf(stderr, "penumbra: %s\n", render.error().message.c_str());

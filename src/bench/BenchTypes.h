@@ -7,11 +7,14 @@
 
 namespace penumbra {
 
+// Timed passes, in PassId order (shadow, scene, post, overlay, prepass, lightcull, lighting).
+inline constexpr size_t kBenchPasses = 7;
+
 // One point of a sweep: the settings it ran with, its timings and its error metrics.
 struct BenchRow {
     std::vector<std::pair<std::string, std::string>> settings; // parameter key -> value
-    std::array<double, 4> gpuMedianMs{};                        // per pass (shadow, scene, post, overlay); <0 = not run
-    std::array<double, 4> gpuP95Ms{};
+    std::array<double, kBenchPasses> gpuMedianMs{}; // per pass; <0 = not run
+    std::array<double, kBenchPasses> gpuP95Ms{};
     double gpuTotalMedianMs = 0.0;
     double gpuTotalP95Ms = 0.0;
     double cpuMedianMs = 0.0;
@@ -45,6 +48,9 @@ struct ChartSpec {
     std::string yLabel;
     std::string title;
     bool logY = false;
+    bool logX = false;
+    // Set: one line per value of this setting (x ascending), instead of points and a Pareto front.
+    std::string seriesKey;
 };
 
 } // namespace penumbra

@@ -22,6 +22,8 @@ public:
     virtual std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const = 0;
     virtual Status setUp(BenchContext& context) = 0;
     virtual Status run(BenchContext& context, BenchRow& row) = 0;
+    // Non-empty: the applied case is not measured on this device, for this reason (no row).
+    virtual std::string skipReason(BenchContext&) const { return {}; }
     // Releases what setUp() created.
     virtual void tearDown(BenchContext& context) = 0;
     virtual ChartSpec chart() const = 0;

@@ -7,6 +7,7 @@ std::unique_ptr<Experiment> makeGerstnerExperiment();
 std::unique_ptr<Experiment> makeShadowBiasExperiment();
 std::unique_ptr<Experiment> makeShadowExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
+std::unique_ptr<Experiment> makeLightsExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -14,6 +15,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeShadowBiasExperiment());
     out.push_back(makeGerstnerExperiment());
     out.push_back(makeTonemapExperiment());
+    out.push_back(makeLightsExperiment());
     return out;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "penumbra/render/LightingProfile.h"
 
+#include "core/Paths.h"
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -86,6 +88,16 @@ Result<std::vector<LightingProfile>> loadLightingProfiles(const std::string& pat
     s << in.rdbuf();
     if (s.str().size() > (1u << 20)) return Error{path + ": larger than 1 MiB"};
     return parseLightingProfiles(s.str(), path);
+}
+
+std::vector<LightingProfile> loadInstalledLightingProfiles(Log& log) {
+    const std::string path = resourceDir() + "/profiles/lighting.json";
+    auto profiles = loadLightingProfiles(path);
+    if (!profiles) {
+        log.warn("render", "light pipeline profiles: " + profiles.error().message + "; using the built-in default");
+        return {};
+    }
+    return *profiles;
 }
 
 std::string serializeLightingProfiles(const std::vector<LightingProfile>& profiles) {

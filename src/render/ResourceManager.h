@@ -32,6 +32,9 @@ struct GpuTexture {
 };
 
 inline constexpr VkFormat kGBufferFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// Normals at 32 bits: at 16 a high Blinn-Phong exponent turns the quantisation into visible
+// highlight differences from forward shading.
+inline constexpr VkFormat kGBufferNormalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
 // Which variant of a material a scene-pass step draws with.
 enum class MaterialPass : uint32_t {

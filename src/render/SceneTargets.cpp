@@ -44,7 +44,7 @@ void SceneTargets::create(VkExtent2D extent) {
 void SceneTargets::createGBuffer() {
     for (int i = 0; i < 2; ++i) {
         mGBuffer[i] = mResources.createImage(
-            {.extent = extent(), .format = kGBufferFormat, .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
+            {.extent = extent(), .format = i == 0 ? kGBufferFormat : kGBufferNormalFormat, .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
             i == 0 ? "penumbra.gbuffer.albedo" : "penumbra.gbuffer.normal");
         writeImage(mDevice, mComputeSet, uint32_t(1 + i), mGBuffer[i].view, mNearest);
     }

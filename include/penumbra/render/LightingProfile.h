@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "penumbra/core/Log.h"
 #include "penumbra/core/Result.h"
 #include "penumbra/render/RenderSettings.h"
 
@@ -29,6 +30,8 @@ LightingProfile defaultLightingProfile();
 // Parses {"version": 1, "profiles": [{"device": "...", "rules": [{"maxLights": N, "pipeline": "forward"}, ...]}]}.
 Result<std::vector<LightingProfile>> parseLightingProfiles(const std::string& text, const std::string& where);
 Result<std::vector<LightingProfile>> loadLightingProfiles(const std::string& path);
+// resources/profiles/lighting.json; a missing or broken file is logged and gives none.
+std::vector<LightingProfile> loadInstalledLightingProfiles(Log& log);
 std::string serializeLightingProfiles(const std::vector<LightingProfile>& profiles);
 // The first profile whose device substring occurs in deviceName, else the first "default" one,
 // else defaultLightingProfile().

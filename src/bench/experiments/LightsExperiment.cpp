@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+// lights: the `lights` demo scene with 16..65536 point and spot lights x the four light pipelines
+// -> GPU ms per pass, lights evaluated per pixel, and the image difference from brute-force
+// forward at the same count. Writes DIR/lights-profile.json: the fastest pipeline per light
+// count on this device, the rules `render.pipeline=auto` follows (resources/profiles/).
+#include "app/CameraController.h"
+#include "app/DemoScenes.h"
+#include "bench/BenchContext.h"
+#include "bench/Experiment.h"
+#include "penumbra/render/LightingProfile.h"
+#include "penumbra/render/RenderContext.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+namespace penumbra {
+namespace {
+
+constexpr double kTime = 2.0;
+// Brute-force forward over a CPU rasterizer beyond this many lights takes minutes a frame.
+constexpr uint32_t kForwardLimitOnCpu = 4096;
+const char* const kPipelines[] = {"forward", "forwardplus", "deferred", "clustered"};
+
+class LightsExperiment final : public Experiment {
+public:
+    std::string name() const override { return "lights"; }
+    std::string description() const override {
+        return "point/spot light count 16..65536 x forward, Forward+, deferred, clustered: ms and lights per pixel";
+    }
+    std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const override {
+        std::vector<std::vector<std::pair<std::string, std::string>>> out;
+        const std::vector<int> counts =
+            quick ? std::vector<int>{16, 256} : std::vector<int>{16, 64, 256, 1024, 4096, 16384, 65536};
+        for (int n : counts)
+            for (const char* p : kPipelines) out.push_back({{"lights.count", std::to_string(n)}, {"render.pipeline", p}});
+        return out;
+    }
+    Status setUp(BenchContext& c) override {
+        auto loaded = buildDemoScene("lights", c.scene(), c.render());
+        if (!loaded) return loaded.error();
+        mLoaded = std::move(*loaded);
+        mSkipForward = c.render().deviceName().find("llvmpipe") != std::string::npos;
+        return {};
+    }
+    Status run(BenchContext& c, BenchRow& row) override {
+        for (const auto& [k, v] : mLoaded.settings)
+            if (Status s = c.set(k, v); !s) return s;
+        const RenderSettings& s = c.settings();
+        const auto count = uint32_t(s.lights.count);
+        const auto pipeline = LightPipeline(s.lighting.pipeline);
+        CameraController camera;
+        camera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
+        camera.apply(*c.scene().get<Transform>(mLoaded.camera));
+        mLoaded.update(c.scene(), s, kTime);
+        c.measure(mLoaded.camera, row, {.display = true, .countLights = true}, kTime);
+        const RenderStats stats = c.render().stats();
+        const Image8& image = c.render().capturedDisplay();
+        row.metrics = {{"lights", double(count)},
+                       {"frame_ms", row.gpuTotalMedianMs},
+                       {"lights_per_pixel", stats.lightsPerPixel},
+                       {"overflow_cells", double(stats.lightOverflowCells)},
+                       {"list_capacity", double(stats.lightListCapacity)}};
+        if (pipeline == LightPipeline::Forward) mForward[count] = image;
+        if (auto f = mForward.find(count); f != mForward.end() && f->second.rgba.size() == image.rgba.size()) {
+            uint64_t within = 0;
+            int worst = 0;
+            for (size_t i = 0; i < image.rgba.size(); i += 4) {
+                int d = 0;
+                for (size_t k = 0; k < 3; ++k) d = std::max(d, std::abs(int(image.rgba[i + k]) - int(f->second.rgba[i + k])));
+                worst = std::max(worst, d);
+                within += d <= 1;
+            }
+            row.metrics.push_back({"max_diff_vs_forward", double(worst)});
+            row.metrics.push_back({"within_1_vs_forward", double(within) / double(image.rgba.size() / 4)});
+        }
+        mTimes[count][pipeline] = row.gpuTotalMedianMs;
+        return {};
+    }
+    std::string skipReason(BenchContext& c) const override {
+        const RenderSettings& s = c.settings();
+        if (s.lighting.pipeline == int(LightPipeline::Forward) && mSkipForward && s.lights.count > int(kForwardLimitOnCpu))
+            return "forward with " + std::to_string(s.lights.count) + " lights takes minutes a frame on a CPU";
+        return {};
+    }
+    void tearDown(BenchContext& c) override {
+        writeProfile(c);
+        releaseScene(mLoaded, c.scene(), c.render());
+        mForward.clear();
+        mTimes.clear();
+    }
+    ChartSpec chart() const override {
+        return {.xLabel = "point and spot lights",
+                .xMetric = "lights",
+                .yMetric = "frame_ms",
+                .yLabel = "GPU ms per frame (median)",
+                .title = "Light pipelines: frame time against light count",
+                .logY = true,
+                .logX = true,
+                .seriesKey = "render.pipeline"};
+    }
+
+private:
+    // The fastest pipeline at each measured count; a switch between counts a and b happens at
+    // their geometric mean.
+    void writeProfile(BenchContext& c) const {
+        if (mTimes.empty()) return;
+        std::string device = c.render().deviceName();
+        device = device.substr(0, device.find(" ("));
+        LightingProfile profile;
+        profile.device = device;
+        uint32_t previous = 0;
+        for (const auto& [count, times] : mTimes) {
+            LightPipeline best = LightPipeline::Forward;
+            double bestMs = 1e300;
+            for (const auto& [p, ms] : times)
+                if (ms > 0 && ms < bestMs) {
+                    bestMs = ms;
+                    best = p;
+                }
+            if (!profile.rules.empty() && profile.rules.back().pipeline == best) {
+                profile.rules.back().maxLights = count;
+            } else {
+                if (!profile.rules.empty())
+                    profile.rules.back().maxLights = uint32_t(std::sqrt(double(previous) * double(count)));
+                profile.rules.push_back({count, best});
+            }
+            previous = count;
+        }
+        profile.rules.back().maxLights = UINT32_MAX;
+        const std::string path = c.options().outDir + "/lights-profile.json";
+        std::ofstream out(path);
+        out << serializeLightingProfiles({profile});
+        if (out) std::printf("penumbra: wrote %s (render.pipeline=auto rules for %s)\n", path.c_str(), device.c_str());
+    }
+
+    LoadedScene mLoaded;
+    bool mSkipForward = false;
+    std::map<uint32_t, Image8> mForward;
+    std::map<uint32_t, std::map<LightPipeline, double>> mTimes;
+};
+
+} // namespace
+
+std::unique_ptr<Experiment> makeLightsExperiment() { return std::make_unique<LightsExperiment>(); }
+
+} // namespace penumbra
