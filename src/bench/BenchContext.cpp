@@ -6,9 +6,13 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cstdio>
 
 namespace penumbra {
 namespace {
+
+constexpr double kSlowFrameSeconds = 1.0;
+constexpr int kSlowFrames = 5;
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return -1.0;
@@ -60,8 +64,18 @@ SceneView BenchContext::measure(Entity camera, BenchRow& row, const CaptureReque
     std::array<std::vector<double>, kBenchPasses> gpu;
     std::vector<double> total, cpu;
     // Timestamps arrive up to kFramesInFlight frames late: the warm-up absorbs that lag.
-    for (int i = 0; i < mOptions.warmupFrames; ++i) mRender.renderFrame(v, mSettings);
-    for (int i = 0; i < mOptions.measuredFrames; ++i) {
+    // A setting whose frame takes seconds (brute force on a CPU rasterizer) gets 5 frames.
+    // The first frame builds pipelines; the second tells.
+    mRender.renderFrame(v, mSettings);
+    mRender.waitIdle();
+    const auto w0 = Clock::now();
+    mRender.renderFrame(v, mSettings);
+    mRender.waitIdle();
+    const bool slow = std::chrono::duration<double>(Clock::now() - w0).count() > kSlowFrameSeconds;
+    const int warmup = slow ? 2 : mOptions.warmupFrames, measured = slow ? kSlowFrames : mOptions.measuredFrames;
+    for (int i = 2; i < warmup; ++i) mRender.renderFrame(v, mSettings);
+    row.frames = measured;
+    for (int i = 0; i < measured; ++i) {
         const auto t0 = Clock::now();
         mRender.renderFrame(v, mSettings);
         cpu.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());

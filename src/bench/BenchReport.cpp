@@ -54,7 +54,7 @@ Status writeBenchCsv(const std::string& path, const std::string& device, const s
     out << "device,date,width,height";
     for (const auto& k : settingKeys) out << ',' << k;
     for (const char* p : kPasses) out << ",gpu_" << p << "_median_ms,gpu_" << p << "_p95_ms";
-    out << ",gpu_total_median_ms,gpu_total_p95_ms,cpu_median_ms,cpu_p95_ms";
+    out << ",gpu_total_median_ms,gpu_total_p95_ms,cpu_median_ms,cpu_p95_ms,frames";
     for (const auto& k : metricKeys) out << ',' << k;
     out << '\n';
     char buf[64];
@@ -72,7 +72,7 @@ Status writeBenchCsv(const std::string& path, const std::string& device, const s
         }
         for (size_t p = 0; p < kBenchPasses; ++p) out << ',' << num(r.gpuMedianMs[p]) << ',' << num(r.gpuP95Ms[p]);
         out << ',' << num(r.gpuTotalMedianMs) << ',' << num(r.gpuTotalP95Ms) << ',' << num(r.cpuMedianMs) << ','
-            << num(r.cpuP95Ms);
+            << num(r.cpuP95Ms) << ',' << r.frames;
         for (const auto& k : metricKeys) out << ',' << num(r.metric(k));
         out << '\n';
     }

@@ -19,6 +19,7 @@ struct BenchRow {
     double gpuTotalP95Ms = 0.0;
     double cpuMedianMs = 0.0;
     double cpuP95Ms = 0.0;
+    int frames = 0; // measured frames (fewer than BenchOptions::measuredFrames when a frame takes seconds)
     std::vector<std::pair<std::string, double>> metrics; // name -> value (lower is better unless noted)
     double metric(const std::string& name) const {
         for (const auto& [n, v] : metrics)

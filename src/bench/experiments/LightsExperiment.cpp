@@ -19,8 +19,9 @@ namespace penumbra {
 namespace {
 
 constexpr double kTime = 2.0;
-// Brute-force forward over a CPU rasterizer beyond this many lights takes minutes a frame.
-constexpr uint32_t kForwardLimitOnCpu = 4096;
+// Brute-force forward on a CPU rasterizer beyond this many lights takes most of a minute a
+// frame at 1280x720.
+constexpr uint32_t kForwardLimitOnCpu = 1024;
 const char* const kPipelines[] = {"forward", "forwardplus", "deferred", "clustered"};
 
 class LightsExperiment final : public Experiment {
