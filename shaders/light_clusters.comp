@@ -5,7 +5,8 @@
 #include "lights.glsl"
 #include "culling.glsl"
 // Clustered shading (Olsson et al. 2012): one group per cell of a 16x9 screen grid times 24
-// exponential depth slices lists every light whose range touches the cell. Needs no depth.
+// exponential depth slices over the scene's depth range lists every light whose range touches the
+// cell. Needs no depth buffer.
 
 layout(local_size_x = 64) in;
 shared uint sClusterLights;
@@ -18,9 +19,10 @@ void main() {
     vec2 cells = vec2(PENUMBRA_CLUSTERS_X, PENUMBRA_CLUSTERS_Y);
     vec2 p0 = vec2(c.xy) * size / cells;
     vec2 p1 = vec2(c.xy + 1u) * size / cells;
-    float near = frame.clusterInfo.x;
-    float z0 = near * exp(float(c.z) / frame.clusterInfo.z);
-    float z1 = c.z + 1u == uint(frame.gridInfo.y) ? frame.clusterInfo.y : near * exp(float(c.z + 1u) / frame.clusterInfo.z);
+    // Depths outside the sliced range fall into the first or last slice: those reach the planes.
+    float first = frame.clusterInfo.x;
+    float z0 = c.z == 0u ? frame.depthRange.x : first * exp(float(c.z) / frame.clusterInfo.z);
+    float z1 = c.z + 1u == uint(frame.gridInfo.y) ? frame.depthRange.y : first * exp(float(c.z + 1u) / frame.clusterInfo.z);
     vec3 lo, hi;
     frustumPieceBounds(p0, p1, z0, z1, lo, hi);
     uint cell = (c.z * uint(PENUMBRA_CLUSTERS_Y) + c.y) * uint(PENUMBRA_CLUSTERS_X) + c.x;

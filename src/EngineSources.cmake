@@ -78,6 +78,8 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsSceneRig.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/RasterComputeExperiment.cpp
 )
 
 # The only files that include GLFW (and ImGui's GLFW backend).

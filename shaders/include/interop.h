@@ -61,7 +61,9 @@ struct FrameUniforms {
     ivec4 debug;          // x = debug view, y/z = target width/height in pixels
     mat4 invProj;
     ivec4 lightInfo;      // x = point/spot light count, y/z = light grid cells in x/y, w = list capacity per cell
-    vec4 clusterInfo;     // x = near, y = far, z = depth slices / log(far / near), w unused
+    vec4 clusterInfo;     // x/y = view depths the slices span (the scene's depth range within near..far),
+                          // z = depth slices / log(y / x), w unused
+    vec4 depthRange;      // x = camera near plane, y = camera far plane
     ivec4 gridInfo;       // x = cells in the light grid (tiles, or clusters over every slice), y = depth slices
 };
 
@@ -95,7 +97,7 @@ struct PostPush {
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
-static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 8 * 16 + 4 * 16);
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 8 * 16 + 5 * 16);
 static_assert(sizeof(penumbra::gpu::GpuLight) == 48);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);

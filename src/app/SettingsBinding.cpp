@@ -32,6 +32,8 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
               "debug view of the scene pass (lightcount: lights per tile or cluster as a heat map)");
     r.addEnum("render.pipeline", &s.lighting.pipeline, {"auto", "forward", "forwardplus", "deferred", "clustered"},
               "light pipeline for point and spot lights (auto: per light count from the device profile)");
+    r.addEnum("render.deferredShading", &s.lighting.deferredShading, {"compute", "fragment"},
+              "deferred lighting as a compute dispatch or a fullscreen fragment pass (same shading, same image)");
     r.addInt("lights.count", &s.lights.count, 0, 65536, "animated point and spot lights of the `lights` scene");
     r.addBool("lights.animate", &s.lights.animate, "move the lights of the `lights` scene");
 

@@ -8,6 +8,7 @@ std::unique_ptr<Experiment> makeShadowBiasExperiment();
 std::unique_ptr<Experiment> makeShadowExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
 std::unique_ptr<Experiment> makeLightsExperiment();
+std::unique_ptr<Experiment> makeRasterComputeExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -16,6 +17,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeGerstnerExperiment());
     out.push_back(makeTonemapExperiment());
     out.push_back(makeLightsExperiment());
+    out.push_back(makeRasterComputeExperiment());
     return out;
 }
 

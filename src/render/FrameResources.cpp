@@ -29,10 +29,11 @@ const std::vector<BindingDesc> kFrameBindings{
     {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // light counters
 };
 // Set 1 of the light compute passes: scene depth, the two G-buffer targets, the HDR target.
+// (deferred.frag reads the first three too).
 const std::vector<BindingDesc> kComputeBindings{
-    {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-    {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-    {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+    {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
+    {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
+    {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
 };
 constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write

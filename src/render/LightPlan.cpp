@@ -15,7 +15,8 @@ LightPlan planLights(LightPipeline requested, uint32_t lightCount, const Lightin
     plan.opaqueMode = plan.blendedMode = all;
     switch (plan.pipeline) {
     case LightPipeline::ForwardPlus:
-        plan.opaqueMode = PENUMBRA_LIGHTS_TILES;
+    case LightPipeline::Deferred: // shades from the Forward+ tile lists
+        if (plan.pipeline == LightPipeline::ForwardPlus) plan.opaqueMode = PENUMBRA_LIGHTS_TILES;
         plan.cellsX = (width + PENUMBRA_TILE_SIZE - 1) / PENUMBRA_TILE_SIZE;
         plan.cellsY = (height + PENUMBRA_TILE_SIZE - 1) / PENUMBRA_TILE_SIZE;
         plan.cells = plan.cellsX * plan.cellsY;

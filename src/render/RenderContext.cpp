@@ -92,7 +92,7 @@ Status RenderContext::init() {
         shaderDir(), mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
     // Compile every built-in shader up front: a broken shader tree is a start-up error, not an abort.
     for (const char* name : {"scene.vert", "scene.frag", "gbuffer.frag", "shadow.vert", "fullscreen.vert", "sky.vert",
-                             "sky.frag", "post.frag", "light_tiles.comp", "light_clusters.comp", "deferred.comp"})
+                             "sky.frag", "post.frag", "light_tiles.comp", "light_clusters.comp", "deferred.comp", "deferred.frag"})
         if (auto s = mShaders->get(name); !s) return s.error();
     mPipelines = std::make_unique<PipelineCache>(*mDevice, *mShaders, *mFrames);
     mFrameResources = std::make_unique<FrameResources>(*mDevice, *mResources);
@@ -262,7 +262,20 @@ gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, 
     u.invProj = glm::inverse(view.proj);
     u.lightInfo = {int(view.lights.size()), int(plan.cellsX), int(plan.cellsY), int(cellCapacity)};
     const float nearPlane = std::max(view.nearPlane, 1e-4f), farPlane = std::max(view.farPlane, nearPlane * 1.001f);
-    u.clusterInfo = {nearPlane, farPlane, float(PENUMBRA_CLUSTERS_Z) / std::log(farPlane / nearPlane), 0.0f};
+    // Slices cover the depths the scene's bounds occupy, not all of near..far: with a far plane
+    // 10^4 times the near one most slices would lie where nothing is.
+    float lo = farPlane, hi = nearPlane;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 c{(i & 1) ? view.boundsMax.x : view.boundsMin.x, (i & 2) ? view.boundsMax.y : view.boundsMin.y,
+                          (i & 4) ? view.boundsMax.z : view.boundsMin.z};
+        const float depth = -(view.view * glm::vec4(c, 1.0f)).z;
+        lo = std::min(lo, depth);
+        hi = std::max(hi, depth);
+    }
+    lo = std::clamp(lo, nearPlane, farPlane);
+    hi = std::clamp(hi, lo * 1.001f, farPlane);
+    u.clusterInfo = {lo, hi, float(PENUMBRA_CLUSTERS_Z) / std::log(hi / lo), 0.0f};
+    u.depthRange = {nearPlane, farPlane, 0.0f, 0.0f};
     u.gridInfo = {int(plan.cells), PENUMBRA_CLUSTERS_Z, 0, 0};
     return u;
 }
@@ -426,8 +439,11 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
         timed(PassId::Prepass, [&] {
             mGeometryPass->record(cmd, MaterialPass::GBuffer, base, view, *mTargets, *mManager, frameSet, mDrawCalls);
         });
+        timed(PassId::LightCull, [&] { mLightCull->recordTiles(cmd, frameSet, *mTargets, plan.cellsX, plan.cellsY); });
         bool lit = false;
-        timed(PassId::Lighting, [&] { lit = mDeferred->record(cmd, base, frameSet, *mTargets); });
+        timed(PassId::Lighting, [&] {
+            lit = mDeferred->record(cmd, base, settings.lighting.deferredShading == 1, frameSet, *mTargets);
+        });
         input.depthWritten = true;
         input.colorWritten = lit;
         input.skipDeferrable = lit;

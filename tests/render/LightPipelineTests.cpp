@@ -155,12 +155,25 @@ TEST_F(LightPipelines, OverflowingListsFallBackToEveryLightAndGrow) {
     EXPECT_GE(compareImages(grown, forward, 1).fractionWithin, 0.999);
 }
 
-TEST_F(LightPipelines, DeferredTilesOverTheirSharedListFallBack) {
-    scatter(1100, 40.0f); // more than the 1024 lights a deferred tile lists in shared memory
-    const Image8 deferred = render(LightPipeline::Deferred, {.display = true, .countLights = true});
+TEST_F(LightPipelines, DeferredOverflowingTilesFallBackToEveryLight) {
+    scatter(300, 40.0f);
+    RenderSettings s = mSettings;
+    s.lighting.pipeline = int(LightPipeline::Deferred);
+    renderOnce(mCamera, s, {.display = true, .countLights = true}); // first frame: lists of 64 overflow
     EXPECT_GT(mRender->stats().lightOverflowCells, 0u);
+    const Image8 deferred = mRender->capturedDisplay();
     const Image8 forward = render(LightPipeline::Forward);
     EXPECT_GE(compareImages(deferred, forward, 1).fractionWithin, 0.999);
+}
+
+TEST_F(LightPipelines, DeferredFragmentAndComputeShadingGiveTheSameImage) {
+    scatter(40, 3.0f);
+    mSettings.lighting.deferredShading = 0;
+    const Image8 compute = render(LightPipeline::Deferred);
+    mSettings.lighting.deferredShading = 1;
+    const Image8 fragment = render(LightPipeline::Deferred);
+    const CompareResult r = compareImages(fragment, compute, 0);
+    EXPECT_EQ(r.pixelsOver, 0u) << "max difference " << r.maxChannelDiff;
 }
 
 TEST_F(LightPipelines, CullingEvaluatesFewerLightsThanForward) {

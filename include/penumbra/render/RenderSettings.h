@@ -58,6 +58,7 @@ struct SkySettings {
 
 struct LightingSettings {
     int pipeline = static_cast<int>(LightPipeline::Auto); // auto: chosen per light count from the device profile
+    int deferredShading = 0; // deferred lighting as 0 = a compute dispatch, 1 = a fullscreen fragment pass
 };
 
 // The `lights` demo scene.

@@ -3,10 +3,9 @@
 // -> GPU ms per pass, lights evaluated per pixel, and the image difference from brute-force
 // forward at the same count. Writes DIR/lights-profile.json: the fastest pipeline per light
 // count on this device, the rules `render.pipeline=auto` follows (resources/profiles/).
-#include "app/CameraController.h"
-#include "app/DemoScenes.h"
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
+#include "bench/experiments/LightsSceneRig.h"
 #include "penumbra/render/LightingProfile.h"
 #include "penumbra/render/RenderContext.h"
 
@@ -18,7 +17,6 @@
 namespace penumbra {
 namespace {
 
-constexpr double kTime = 2.0;
 // Brute-force forward on a CPU rasterizer beyond this many lights takes most of a minute a
 // frame at 1280x720.
 constexpr uint32_t kForwardLimitOnCpu = 1024;
@@ -39,23 +37,14 @@ public:
         return out;
     }
     Status setUp(BenchContext& c) override {
-        auto loaded = buildDemoScene("lights", c.scene(), c.render());
-        if (!loaded) return loaded.error();
-        mLoaded = std::move(*loaded);
         mSkipForward = c.render().deviceName().find("llvmpipe") != std::string::npos;
-        return {};
+        return mRig.setUp(c);
     }
     Status run(BenchContext& c, BenchRow& row) override {
-        for (const auto& [k, v] : mLoaded.settings)
-            if (Status s = c.set(k, v); !s) return s;
+        if (Status s = mRig.measure(c, row); !s) return s;
         const RenderSettings& s = c.settings();
         const auto count = uint32_t(s.lights.count);
         const auto pipeline = LightPipeline(s.lighting.pipeline);
-        CameraController camera;
-        camera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
-        camera.apply(*c.scene().get<Transform>(mLoaded.camera));
-        mLoaded.update(c.scene(), s, kTime);
-        c.measure(mLoaded.camera, row, {.display = true, .countLights = true}, kTime);
         const RenderStats stats = c.render().stats();
         const Image8& image = c.render().capturedDisplay();
         row.metrics = {{"lights", double(count)},
@@ -64,17 +53,10 @@ public:
                        {"overflow_cells", double(stats.lightOverflowCells)},
                        {"list_capacity", double(stats.lightListCapacity)}};
         if (pipeline == LightPipeline::Forward) mForward[count] = image;
-        if (auto f = mForward.find(count); f != mForward.end() && f->second.rgba.size() == image.rgba.size()) {
-            uint64_t within = 0;
-            int worst = 0;
-            for (size_t i = 0; i < image.rgba.size(); i += 4) {
-                int d = 0;
-                for (size_t k = 0; k < 3; ++k) d = std::max(d, std::abs(int(image.rgba[i + k]) - int(f->second.rgba[i + k])));
-                worst = std::max(worst, d);
-                within += d <= 1;
-            }
-            row.metrics.push_back({"max_diff_vs_forward", double(worst)});
-            row.metrics.push_back({"within_1_vs_forward", double(within) / double(image.rgba.size() / 4)});
+        if (auto f = mForward.find(count); f != mForward.end()) {
+            const DisplayDifference d = displayDifference(image, f->second);
+            row.metrics.push_back({"max_diff_vs_forward", double(d.maxDiff)});
+            row.metrics.push_back({"within_1_vs_forward", d.within1});
         }
         mTimes[count][pipeline] = row.gpuTotalMedianMs;
         return {};
@@ -87,7 +69,7 @@ public:
     }
     void tearDown(BenchContext& c) override {
         writeProfile(c);
-        releaseScene(mLoaded, c.scene(), c.render());
+        mRig.tearDown(c);
         mForward.clear();
         mTimes.clear();
     }
@@ -136,7 +118,7 @@ private:
         if (out) std::printf("penumbra: wrote %s (render.pipeline=auto rules for %s)\n", path.c_str(), device.c_str());
     }
 
-    LoadedScene mLoaded;
+    LightsSceneRig mRig;
     bool mSkipForward = false;
     std::map<uint32_t, Image8> mForward;
     std::map<uint32_t, std::map<LightPipeline, double>> mTimes;

@@ -4,25 +4,45 @@
 #include "render/FrameResources.h"
 #include "render/PipelineCache.h"
 #include "render/SceneTargets.h"
+#include "render/vulkan/Pipelines.h"
 
 #include "interop.h"
 
 namespace penumbra {
 
-bool DeferredLightingPass::record(VkCommandBuffer cmd, const SceneConstants& c, VkDescriptorSet frameSet,
+bool DeferredLightingPass::record(VkCommandBuffer cmd, const SceneConstants& c, bool fragment, VkDescriptorSet frameSet,
                                   SceneTargets& targets) {
-    auto pipeline = mPipelines.acquire({.computeShader = "deferred.comp",
-                                        .layout = mFrame.computeLayout(),
-                                        .specialization = {c.debugView, c.pcfRadius, c.shadows, 0u, c.lightMode, c.countLights},
-                                        .name = "pipeline.deferredLighting"});
+    const std::vector<uint32_t> spec{c.debugView, c.pcfRadius, c.shadows, 0u, c.lightMode, c.countLights};
+    const PipelineKey key = fragment ? PipelineKey{.vertexShader = "fullscreen.vert",
+                                                   .fragmentShader = "deferred.frag",
+                                                   .vertexInput = VertexInput::None,
+                                                   .cullMode = VK_CULL_MODE_NONE,
+                                                   .depthTest = false,
+                                                   .depthWrite = false,
+                                                   .colorFormats = {SceneTargets::kHdrFormat},
+                                                   .layout = mFrame.computeLayout(),
+                                                   .specialization = spec,
+                                                   .name = "pipeline.deferredLighting.fragment"}
+                                     : PipelineKey{.computeShader = "deferred.comp",
+                                                   .layout = mFrame.computeLayout(),
+                                                   .specialization = spec,
+                                                   .name = "pipeline.deferredLighting"};
+    auto pipeline = mPipelines.acquire(key);
     if (!pipeline) return false;
+    const VkPipelineBindPoint point = fragment ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
+    const VkDescriptorSet sets[2] = {frameSet, targets.computeSet()};
+    vkCmdBindDescriptorSets(cmd, point, mFrame.computeLayout(), 0, 2, sets, 0, nullptr);
+    if (fragment) recordFragment(cmd, mPipelines.get(*pipeline), targets);
+    else recordCompute(cmd, mPipelines.get(*pipeline), targets);
+    return true;
+}
+
+void DeferredLightingPass::recordCompute(VkCommandBuffer cmd, VkPipeline pipeline, SceneTargets& targets) {
     const GpuImage& hdr = targets.hdr();
     transitionImage(cmd, hdr, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0,
                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipelines.get(*pipeline));
-    const VkDescriptorSet sets[2] = {frameSet, targets.computeSet()};
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mFrame.computeLayout(), 0, 2, sets, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     const VkExtent2D e = targets.extent();
     vkCmdDispatch(cmd, (e.width + PENUMBRA_TILE_SIZE - 1) / PENUMBRA_TILE_SIZE,
                   (e.height + PENUMBRA_TILE_SIZE - 1) / PENUMBRA_TILE_SIZE, 1);
@@ -30,7 +50,29 @@ bool DeferredLightingPass::record(VkCommandBuffer cmd, const SceneConstants& c, 
                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    return true;
+}
+
+void DeferredLightingPass::recordFragment(VkCommandBuffer cmd, VkPipeline pipeline, SceneTargets& targets) {
+    const GpuImage& hdr = targets.hdr();
+    transitionImage(cmd, hdr, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo color{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                    .imageView = hdr.view,
+                                    .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE, // every pixel is written
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
+    const VkExtent2D e = targets.extent();
+    VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                       .renderArea = {{0, 0}, e},
+                       .layerCount = 1,
+                       .colorAttachmentCount = 1,
+                       .pColorAttachments = &color};
+    vkCmdBeginRendering(cmd, &ri);
+    setFullViewport(cmd, e);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    vkCmdEndRendering(cmd);
 }
 
 } // namespace penumbra

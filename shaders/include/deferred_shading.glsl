@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#ifndef PENUMBRA_DEFERRED_SHADING_GLSL
+#define PENUMBRA_DEFERRED_SHADING_GLSL
+// Deferred shading of one pixel from the G-buffer with the lights of its Forward+ tile (all of
+// them when the tile's list overflowed): what deferred.comp and deferred.frag both run, so the
+// raster and compute passes give the same image. Needs common.glsl, lighting.glsl, lights.glsl,
+// gbuffer.glsl.
+
+layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
+layout(constant_id = 5) const bool kCountLights = false;
+layout(set = 1, binding = 0) uniform sampler2D sceneDepth;
+layout(set = 1, binding = 1) uniform sampler2D gbufferAlbedo;
+layout(set = 1, binding = 2) uniform sampler2D gbufferNormal;
+
+// Radiance of pixel px; alpha 0 where nothing was drawn (the sky pass fills those).
+vec4 shadeDeferred(ivec2 px) {
+    float depth = texelFetch(sceneDepth, px, 0).r;
+    if (depth >= 1.0) return vec4(0.0);
+    vec4 g0 = texelFetch(gbufferAlbedo, px, 0);
+    vec4 g1 = texelFetch(gbufferNormal, px, 0);
+    vec3 albedo = g0.rgb;
+    vec3 n = octDecode(g1.xy);
+    vec2 fragCoord = vec2(px) + 0.5;
+    vec2 ndc = fragCoord / vec2(frame.debug.yz) * 2.0 - 1.0;
+    vec4 w = frame.invViewProj * vec4(ndc, depth, 1.0);
+    vec3 p = w.xyz / w.w;
+    vec3 v = normalize(frame.cameraPosition.xyz - p);
+    float shadow = shadowFactor(p, n);
+    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, g1.z, shadow);
+    uint cell = tileCell(fragCoord);
+    uint count = grid[cell];
+    uint evaluated = count;
+    if (count <= cellCapacity()) {
+        for (uint k = 0u; k < count; ++k) color += evalLocalLight(lights[cellLight(cell, k)], p, n, v, albedo, g0.a, g1.z);
+    } else {
+        evaluated = lightCount();
+        for (uint i = 0u; i < evaluated; ++i) color += evalLocalLight(lights[i], p, n, v, albedo, g0.a, g1.z);
+    }
+    color += albedo * g1.w;
+    if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
+
+    const int view = kDebugView;
+    if (view == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
+    else if (view == PENUMBRA_DEBUG_ALBEDO) color = albedo;
+    else if (view == PENUMBRA_DEBUG_DEPTH) color = vec3(pow(depth, 64.0));
+    else if (view == PENUMBRA_DEBUG_SHADOW_FACTOR) color = vec3(shadow);
+    else if (view == PENUMBRA_DEBUG_SHADOW_MAP) color = shadowMapDebug(fragCoord);
+    else if (view == PENUMBRA_DEBUG_LIGHT_COUNT) color = lightCountColor(evaluated);
+    else if (view == PENUMBRA_DEBUG_LIGHT_SPACE) {
+        vec4 ls = frame.lightViewProj * vec4(p, 1.0);
+        color = vec3(ls.xy * 0.5 + 0.5, ls.z);
+    }
+    return vec4(color, 1.0);
+}
+#endif
