@@ -11,13 +11,18 @@ endif()
 
 option(PENUMBRA_BUILD_TESTS "Build the test executables" ON)
 option(PENUMBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PENUMBRA_FUZZ "Build libFuzzer targets (clang)" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/Sanitize.cmake)
+include(cmake/Fuzz.cmake)
 
 add_subdirectory(src)
 if(PENUMBRA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PENUMBRA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
