@@ -169,6 +169,20 @@ MeshData makeHeightmapFromImage(const uint8_t* gray, uint32_t w, uint32_t h, flo
     return buildGrid(w, h, sizeX, sizeZ, heights);
 }
 
+namespace {
+
+// Unit vector along v, or `fallback` when v is shorter than about `tiny` or not finite. Scaled by its largest
+// component first: glm::length overflows to infinity for components beyond ~1.8e19, and
+// v / infinity is the zero vector (a fuzzed glTF found that).
+glm::vec3 safeNormalize(glm::vec3 v, glm::vec3 fallback, float tiny) {
+    const float m = std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
+    if (!(m > tiny) || !std::isfinite(m)) return fallback;
+    const glm::vec3 scaled = v / m;
+    return scaled / glm::length(scaled);
+}
+
+} // namespace
+
 void generateNormals(MeshData& mesh) {
     std::vector<glm::vec3> sums(mesh.vertices.size(), glm::vec3(0.0f));
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -181,8 +195,7 @@ void generateNormals(MeshData& mesh) {
         sums[i2] += n;
     }
     for (size_t i = 0; i < sums.size(); ++i) {
-        const float len = glm::length(sums[i]);
-        mesh.vertices[i].normal = len > 1e-20f ? sums[i] / len : glm::vec3(0, 1, 0);
+        mesh.vertices[i].normal = safeNormalize(sums[i], glm::vec3(0, 1, 0), 1e-20f);
     }
 }
 
@@ -208,8 +221,7 @@ void generateTangents(MeshData& mesh) {
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
         Vertex& v = mesh.vertices[i];
         const glm::vec3 orthogonal = alongU[i] - v.normal * glm::dot(v.normal, alongU[i]);
-        const float len = glm::length(orthogonal);
-        const glm::vec3 tangent = len > 1e-12f ? orthogonal / len : anyPerpendicular(v.normal);
+        const glm::vec3 tangent = safeNormalize(orthogonal, anyPerpendicular(v.normal), 1e-12f);
         // The bitangent cross(n, t) * w points along -v (image up), hence the inverted test.
         const float w = glm::dot(glm::cross(v.normal, tangent), alongV[i]) > 0.0f ? -1.0f : 1.0f;
         v.tangent = glm::vec4(tangent, w);
