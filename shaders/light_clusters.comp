@@ -23,12 +23,11 @@ void main() {
     float first = frame.clusterInfo.x;
     float z0 = c.z == 0u ? frame.depthRange.x : first * exp(float(c.z) / frame.clusterInfo.z);
     float z1 = c.z + 1u == uint(frame.gridInfo.y) ? frame.depthRange.y : first * exp(float(c.z + 1u) / frame.clusterInfo.z);
-    vec3 lo, hi;
-    frustumPieceBounds(p0, p1, z0, z1, lo, hi);
+    Cell cluster = frustumPiece(p0, p1, z0, z1);
     uint cell = (c.z * uint(PENUMBRA_CLUSTERS_Y) + c.y) * uint(PENUMBRA_CLUSTERS_X) + c.x;
     uint base = uint(frame.gridInfo.x) + cell * cellCapacity();
     for (uint i = gl_LocalInvocationIndex; i < lightCount(); i += 64u) {
-        if (!lightTouchesBox(lights[i], lo, hi)) continue;
+        if (!lightTouchesCell(lights[i], cluster)) continue;
         uint k = atomicAdd(sClusterLights, 1u);
         if (k < cellCapacity()) grid[base + k] = i;
     }

@@ -15,13 +15,13 @@ void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     bool inside = all(lessThan(px, uvec2(frame.debug.yz)));
     float depth = inside ? texelFetch(sceneDepth, ivec2(px), 0).r : 1.0;
-    vec3 lo, hi;
-    bool any = tileBounds(depth, inside, lo, hi);
+    Cell tile;
+    bool any = tileBounds(depth, inside, tile);
     uint cell = gl_WorkGroupID.y * uint(frame.lightInfo.y) + gl_WorkGroupID.x;
     uint base = uint(frame.gridInfo.x) + cell * cellCapacity();
     if (any) {
         for (uint i = gl_LocalInvocationIndex; i < lightCount(); i += uint(PENUMBRA_TILE_SIZE * PENUMBRA_TILE_SIZE)) {
-            if (!lightTouchesBox(lights[i], lo, hi)) continue;
+            if (!lightTouchesCell(lights[i], tile)) continue;
             uint k = atomicAdd(sTileLights, 1u);
             if (k < cellCapacity()) grid[base + k] = i;
         }

@@ -3,6 +3,16 @@
 #define PENUMBRA_CULLING_GLSL
 // Conservative light-versus-cell tests in view space (camera looking down -Z). Needs common.glsl.
 
+// The frustum piece over a pixel rectangle between two view depths: its bounding box and its
+// four side planes through the eye (unit normals pointing inward). A sphere is kept when it
+// touches the box and lies on the inner side of every plane: both tests are conservative, the
+// box alone is loose for the long thin off-axis pieces of tiles and far clusters.
+struct Cell {
+    vec3 lo;
+    vec3 hi;
+    vec3 planes[4];
+};
+
 // View-space point under window coordinate `px` at positive view depth `depth`.
 vec3 viewPointAt(vec2 px, float depth) {
     vec2 ndc = px / vec2(frame.debug.yz) * 2.0 - 1.0;
@@ -11,30 +21,45 @@ vec3 viewPointAt(vec2 px, float depth) {
     return ray * (depth / -ray.z);
 }
 
-// Bounding box of the frustum piece over the pixel rectangle [p0, p1] between view depths
-// z0 <= z1, widened by a relative margin so rounding never loses a light.
-void frustumPieceBounds(vec2 p0, vec2 p1, float z0, float z1, out vec3 lo, out vec3 hi) {
-    lo = vec3(1e30);
-    hi = vec3(-1e30);
+// The piece over the pixel rectangle [p0, p1] between view depths z0 <= z1; the box is widened
+// by a relative margin so rounding never loses a light.
+Cell frustumPiece(vec2 p0, vec2 p1, float z0, float z1) {
+    Cell cell;
+    cell.lo = vec3(1e30);
+    cell.hi = vec3(-1e30);
     for (int i = 0; i < 8; ++i) {
         vec2 px = vec2((i & 1) != 0 ? p1.x : p0.x, (i & 2) != 0 ? p1.y : p0.y);
         vec3 q = viewPointAt(px, (i & 4) != 0 ? z1 : z0);
-        lo = min(lo, q);
-        hi = max(hi, q);
+        cell.lo = min(cell.lo, q);
+        cell.hi = max(cell.hi, q);
     }
-    vec3 margin = 1e-3 * max(abs(lo), abs(hi)) + 1e-4;
-    lo -= margin;
-    hi += margin;
+    vec3 margin = 1e-3 * max(abs(cell.lo), abs(cell.hi)) + 1e-4;
+    cell.lo -= margin;
+    cell.hi += margin;
+    // Corner rays counter-clockwise around the rectangle; each side plane holds two of them.
+    vec3 r[4] = vec3[4](viewPointAt(p0, 1.0), viewPointAt(vec2(p1.x, p0.y), 1.0), viewPointAt(p1, 1.0),
+                        viewPointAt(vec2(p0.x, p1.y), 1.0));
+    vec3 centre = viewPointAt(0.5 * (p0 + p1), 1.0);
+    for (int i = 0; i < 4; ++i) {
+        vec3 n = normalize(cross(r[i], r[(i + 1) & 3]));
+        cell.planes[i] = dot(n, centre) < 0.0 ? -n : n;
+    }
+    return cell;
 }
 
-// Whether the light's range sphere touches the box (view space).
-bool lightTouchesBox(GpuLight light, vec3 lo, vec3 hi) {
+// Whether the light's range sphere touches the cell (view space).
+bool lightTouchesCell(GpuLight light, Cell cell) {
     float range = light.positionRange.w;
     if (!(range > 0.0)) return false;
     vec3 c = (frame.view * vec4(light.positionRange.xyz, 1.0)).xyz;
-    vec3 d = max(lo - c, vec3(0.0)) + max(c - hi, vec3(0.0));
     float r = range * 1.0001 + 1e-4;
-    return dot(d, d) <= r * r;
+    vec3 d = max(cell.lo - c, vec3(0.0)) + max(c - cell.hi, vec3(0.0));
+    if (dot(d, d) > r * r) return false;
+    // Widened by a relative margin too: the planes pass through the eye, so rounding grows with distance.
+    float slack = r + 1e-4 * length(c);
+    for (int i = 0; i < 4; ++i)
+        if (dot(cell.planes[i], c) < -slack) return false;
+    return true;
 }
 
 // Positive view depth of a depth-buffer value.

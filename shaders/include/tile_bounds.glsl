@@ -9,9 +9,9 @@ shared uint sTileLights;
 
 // Every invocation of the group must call this with its pixel's depth (1 = nothing drawn) and
 // `inside` false for pixels off the screen. Returns false when no pixel of the tile holds
-// geometry; otherwise the view-space box of the tile's frustum between its nearest and farthest
-// depth. Also zeroes sTileLights.
-bool tileBounds(float depth, bool inside, out vec3 lo, out vec3 hi) {
+// geometry; otherwise the tile's frustum piece between its nearest and farthest depth. Also zeroes
+// sTileLights.
+bool tileBounds(float depth, bool inside, out Cell cell) {
     if (gl_LocalInvocationIndex == 0u) {
         sMinDepthBits = 0x7f800000u; // +inf: depths are non-negative, so their bits order as floats
         sMaxDepthBits = 0u;
@@ -23,13 +23,10 @@ bool tileBounds(float depth, bool inside, out vec3 lo, out vec3 hi) {
         atomicMax(sMaxDepthBits, floatBitsToUint(depth));
     }
     barrier();
-    lo = vec3(0.0);
-    hi = vec3(0.0);
     if (sMinDepthBits > sMaxDepthBits) return false;
     vec2 p0 = vec2(gl_WorkGroupID.xy * uint(PENUMBRA_TILE_SIZE));
     vec2 p1 = min(p0 + float(PENUMBRA_TILE_SIZE), vec2(frame.debug.yz));
-    frustumPieceBounds(p0, p1, linearDepth(uintBitsToFloat(sMinDepthBits)), linearDepth(uintBitsToFloat(sMaxDepthBits)),
-                       lo, hi);
+    cell = frustumPiece(p0, p1, linearDepth(uintBitsToFloat(sMinDepthBits)), linearDepth(uintBitsToFloat(sMaxDepthBits)));
     return true;
 }
 #endif
