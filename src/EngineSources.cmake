@@ -49,6 +49,8 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorStats.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorUi.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/ModelInstantiator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/RecoveryStore.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/ShutdownSignal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SceneExtraction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SceneLoader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SettingsBinding.cpp

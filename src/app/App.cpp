@@ -2,9 +2,11 @@
 #include "app/App.h"
 
 #include "app/SceneExtraction.h"
+#include "app/ShutdownSignal.h"
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 
 namespace penumbra {
@@ -41,6 +43,7 @@ double App::simulationTime(uint64_t frameIndex) const {
 }
 
 int App::init() {
+    installShutdownSignalHandlers();
     bindSettings(mRegistry, mSettings, mCameraSettings);
     // Check --set before opening anything; they are applied again after the scene's own settings.
     for (const auto& [key, value] : mOptions.sets) {
@@ -77,6 +80,7 @@ int App::init() {
     }
     mRender = std::move(*render);
     if (!switchScene(mOptions.scene)) return kExitUsage;
+    offerRecovery();
     for (const auto& [key, value] : mOptions.sets) (void)mRegistry.set(key, value);
     return kExitSuccess;
 }
@@ -192,6 +196,7 @@ Result<size_t> App::saveScene(const std::string& path) {
     if (!saved) return saved;
     if (mEditor) mEditor->sceneSaved();
     mSceneNames = availableScenes();
+    mRecovery.discard(mLoaded.name); // what it held is in the user's file now
     return saved;
 }
 
@@ -249,12 +254,36 @@ void App::reportTimings() const {
                 static_cast<unsigned long long>(s.shaderCacheHits), static_cast<unsigned long long>(s.shaderCompiles));
 }
 
+void App::writeRecovery(const char* why) {
+    const bool fly = CameraController::Mode(mCameraSettings.mode) == CameraController::Mode::Fly;
+    auto path = mActions.saveRecovery(mRecovery, EditorScene{mScene, *mRender, mLoaded},
+                                      EditorActions::describeCamera(mCamera, fly));
+    if (path) std::fprintf(stderr, "penumbra: %s: the scene was autosaved to %s\n", why, path->c_str());
+    else std::fprintf(stderr, "penumbra: %s: recovery autosave failed: %s\n", why, path.error().message.c_str());
+}
+
+void App::offerRecovery() {
+    const auto pending = mRecovery.pending();
+    if (pending.empty()) return;
+    const std::string msg = "a recovery autosave from an interrupted session exists: " + pending.front() +
+                            " (open it with --scene " + pending.front() + " or Scene > Open)";
+    mLog.warn("scene", msg);
+    if (mEditor) mEditor->setStatus(msg);
+}
+
 int App::run() {
     if (int rc = init(); rc != kExitSuccess) return rc;
     const uint64_t frames = mOptions.frames ? *mOptions.frames : (mHeadless ? kDefaultHeadlessFrames : 0);
     bool ok = true;
+    bool interrupted = false;
     for (uint64_t i = 0; frames == 0 || i < frames; ++i) {
         if (mWindow && mWindow->shouldClose()) break;
+        if (shutdownRequested()) {
+            mRender->waitIdle();
+            writeRecovery(shutdownSignal() == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)");
+            interrupted = true;
+            break;
+        }
         const bool last = frames != 0 && i + 1 == frames;
         const FrameResult r = frame(i, last);
         if (r == FrameResult::Failed) {
@@ -266,6 +295,7 @@ int App::run() {
     }
     mRender->waitIdle();
     reportTimings();
+    if (interrupted) return kExitInterrupted;
     if (mRender->validationMessageCount() > 0) {
         std::fprintf(stderr, "penumbra: %llu validation message(s)\n",
                      static_cast<unsigned long long>(mRender->validationMessageCount()));

@@ -39,6 +39,9 @@ private:
     // Switch, reload, save and shader reload for the editor (the screenshot is taken in frame()).
     void handleEditorRequests(const EditorRequests& requests);
     void reportTimings() const;
+    // Recovery autosave of the live scene (on SIGTERM/SIGINT); never over the user's file.
+    void writeRecovery(const char* why);
+    void offerRecovery();
     double simulationTime(uint64_t frameIndex) const;
 
     CommandLineOptions mOptions;
@@ -53,6 +56,7 @@ private:
     std::unique_ptr<RenderContext> mRender;
     LoadedScene mLoaded;
     SceneSource mSource;
+    RecoveryStore mRecovery;
     CameraController mCamera;
     std::vector<std::string> mSceneNames; // availableScenes(), re-read after a switch or save
     bool mHeadless = true;

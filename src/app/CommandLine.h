@@ -15,6 +15,7 @@ inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitFailure = 1; // runtime failure: scene, device, rendering, screenshot
 inline constexpr int kExitUsage = 2;   // bad command line, including a rejected --set
 inline constexpr int kExitValidation = 3; // the validation layer reported at least one message
+inline constexpr int kExitInterrupted = 4; // stopped by SIGTERM or SIGINT (after a recovery autosave)
 
 inline constexpr uint32_t kMaxImageDimension = 16384;
 inline constexpr uint32_t kMaxFrames = 10'000'000;

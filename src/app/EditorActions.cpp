@@ -39,12 +39,25 @@ CameraDescription EditorActions::describeCamera(const CameraController& camera, 
     return d;
 }
 
-Result<size_t> EditorActions::save(const std::string& path, const EditorScene& scene, SceneSource& source,
-                                   CameraDescription camera) {
+SceneDescription EditorActions::describe(const EditorScene& scene, CameraDescription camera) const {
     // The file accepts yaw in [-3600, 3600]; the controller's yaw grows without bound.
     camera.yawDeg = std::remainder(camera.yawDeg, 360.0f);
     camera.pitchDeg = std::clamp(camera.pitchDeg, -90.0f, 90.0f);
-    SceneDescription d = describeScene(scene.loaded, scene.hierarchy, camera, changedSettings());
+    return describeScene(scene.loaded, scene.hierarchy, camera, changedSettings());
+}
+
+Result<std::string> EditorActions::saveRecovery(const RecoveryStore& store, const EditorScene& scene,
+                                                CameraDescription camera) {
+    SceneDescription d = describe(scene, camera);
+    d.warnings.clear();
+    auto path = store.write(scene.loaded.name, d);
+    if (path) mLog.info("scene", "recovery autosave written to " + *path);
+    return path;
+}
+
+Result<size_t> EditorActions::save(const std::string& path, const EditorScene& scene, SceneSource& source,
+                                   CameraDescription camera) {
+    SceneDescription d = describe(scene, camera);
     for (const std::string& w : d.warnings) mLog.warn("scene", path + ": " + w);
     const size_t lost = d.warnings.size();
     d.warnings.clear();

@@ -2,6 +2,7 @@
 #pragma once
 #include "app/CameraController.h"
 #include "app/EditorState.h"
+#include "app/RecoveryStore.h"
 #include "app/SceneLoader.h"
 #include "penumbra/core/Image.h"
 #include "penumbra/core/Log.h"
@@ -26,6 +27,8 @@ public:
     // format cannot hold; each is logged as a warning.
     Result<size_t> save(const std::string& path, const EditorScene& scene, SceneSource& source,
                         CameraDescription camera);
+    // Writes the live scene as save() does, but to `store`'s recovery file; `source` is untouched.
+    Result<std::string> saveRecovery(const RecoveryStore& store, const EditorScene& scene, CameraDescription camera);
     // The view to save: the orbit, or in fly mode an orbit around the point ahead of the camera.
     static CameraDescription describeCamera(const CameraController& camera, bool fly);
     // Writes `image` to "<directory>/penumbra-<local time yyyymmdd-hhmmss-mmm>.png", creating the
@@ -35,6 +38,8 @@ public:
     std::vector<std::pair<std::string, std::string>> changedSettings() const;
 
 private:
+    SceneDescription describe(const EditorScene& scene, CameraDescription camera) const;
+
     Log& mLog;
     const ParameterRegistry& mRegistry;
 };

@@ -88,7 +88,8 @@ bool drain(int outFd, int errFd, RunResult& result, Clock::time_point deadline) 
 }
 
 // Runs $PENUMBRA_BIN without DISPLAY and WAYLAND_DISPLAY, so that it never opens a window.
-RunResult runPenumbra(const std::vector<std::string>& args) {
+// With termAfterSeconds > 0 it is sent SIGTERM after that long.
+RunResult runPenumbra(const std::vector<std::string>& args, double termAfterSeconds = 0.0) {
     RunResult result;
     const std::string bin = envOr("PENUMBRA_BIN", "");
     if (bin.empty()) {
@@ -127,7 +128,14 @@ RunResult runPenumbra(const std::vector<std::string>& args) {
     if (pid < 0) {
         ADD_FAILURE() << "fork: " << std::strerror(errno);
     } else {
-        if (!drain(outPipe[0], errPipe[0], result, Clock::now() + kRunTimeout)) {
+        const auto start = Clock::now();
+        bool done = false;
+        if (termAfterSeconds > 0.0) {
+            done = drain(outPipe[0], errPipe[0], result,
+                         start + std::chrono::milliseconds(int64_t(termAfterSeconds * 1000.0)));
+            if (!done) kill(pid, SIGTERM);
+        }
+        if (!done && !drain(outPipe[0], errPipe[0], result, start + kRunTimeout)) {
             result.timedOut = true;
             kill(pid, SIGKILL);
         }
@@ -248,6 +256,24 @@ TEST(CliBinary, UnwritableScreenshotIsARuntimeFailure) {
         {"--headless", "--frames", "1", "--size", "32x32", "--screenshot", "/proc/penumbra-no-such-dir/shot.png"});
     EXPECT_EQ(r.exitCode, kExitFailure) << r;
     EXPECT_NE(r.err.find("--screenshot"), std::string::npos) << r;
+}
+
+TEST(CliBinary, SigtermWritesARecoveryAutosaveThatTheNextStartOffers) {
+    const std::string dir = outputPath("recovery");
+    std::filesystem::remove_all(dir);
+    setenv("PENUMBRA_RECOVERY_DIR", dir.c_str(), 1);
+    const RunResult r =
+        runPenumbra({"--headless", "--frames", "1000000", "--size", "64x36", "--set", "sun.elevation=23"}, 2.0);
+    EXPECT_EQ(r.exitCode, 4) << r; // kExitInterrupted
+    EXPECT_NE(r.err.find("autosaved to"), std::string::npos) << r;
+    const std::string saved = readFile(dir + "/default.recovery.json");
+    EXPECT_NE(saved.find("\"sun.elevation\": 23"), std::string::npos) << saved;
+    const RunResult next = runPenumbra({"--headless", "--frames", "1", "--size", "64x36"});
+    EXPECT_EQ(next.exitCode, 0) << next;
+    EXPECT_NE(next.err.find("recovery autosave"), std::string::npos) << next;
+    const RunResult reopen = runPenumbra({"--headless", "--frames", "1", "--size", "64x36", "--scene", dir + "/default.recovery.json"});
+    EXPECT_EQ(reopen.exitCode, 0) << reopen;
+    unsetenv("PENUMBRA_RECOVERY_DIR");
 }
 
 } // namespace
