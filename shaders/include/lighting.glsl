@@ -6,6 +6,28 @@
 layout(constant_id = 1) const int kPcfRadius = 1;
 layout(constant_id = 2) const bool kShadows = true;
 
+#define PENUMBRA_SHADOW_POISSON 4
+
+// 16-tap Poisson disk over a radius of 2 texels, rotated per shadow-map texel by interleaved
+// gradient noise (Jimenez 2014): noise instead of the box filter's banding. The rotation is
+// keyed to the map, not the screen, so it does not crawl when the camera moves.
+float poissonShadow(vec2 uv, float depth) {
+    const vec2 disk[16] = vec2[16](
+        vec2(-0.94201624, -0.39906216), vec2(0.94558609, -0.76890725), vec2(-0.09418410, -0.92938870),
+        vec2(0.34495938, 0.29387760), vec2(-0.91588581, 0.45771432), vec2(-0.81544232, -0.87912464),
+        vec2(-0.38277543, 0.27676845), vec2(0.97484398, 0.75648379), vec2(0.44323325, -0.97511554),
+        vec2(0.53742981, -0.47373420), vec2(-0.26496911, -0.41893023), vec2(0.79197514, 0.19090188),
+        vec2(-0.24188840, 0.99706507), vec2(-0.81409955, 0.91437590), vec2(0.19984126, 0.78641367),
+        vec2(0.14383161, -0.14100790));
+    float res = 1.0 / frame.shadowParams.z;
+    vec2 texel = floor(uv * res);
+    float angle = 6.2831853 * fract(52.9829189 * fract(dot(texel, vec2(0.06711056, 0.00583715))));
+    mat2 rot = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
+    float sum = 0.0;
+    for (int i = 0; i < 16; ++i) sum += texture(shadowMap, vec3(uv + rot * disk[i] * (2.0 / res), depth));
+    return sum / 16.0;
+}
+
 // Fraction of the sun reaching a surface point: 1 lit, 0 shadowed. Percentage-closer filtering
 // over a (2r+1)^2 texel footprint with hardware depth comparison.
 // The receiver is biased here rather than with rasterizer depth bias, whose slope term differs
@@ -26,6 +48,7 @@ float shadowFactor(vec3 worldPos, vec3 n) {
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
     const int r = kPcfRadius;
     if (r == 0) return texture(shadowMap, vec3(uv, p.z));
+    if (r == PENUMBRA_SHADOW_POISSON) return poissonShadow(uv, p.z);
     // Box PCF over the (2r+1)^2 texels around the one containing uv, four comparisons per
     // textureGather: (r+1)^2 gathers instead of (2r+1)^2 samples (depth formats are not
     // linearly filterable on every device, lavapipe included, so bilinear PCF is not portable).

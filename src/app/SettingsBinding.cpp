@@ -14,7 +14,8 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addBool("shadow.enabled", &s.shadow.enabled, "sun shadows");
     r.addBool("shadow.cache", &s.shadow.cacheStatic, "skip re-rendering the shadow map while nothing it shows changed");
     r.addInt("shadow.resolution", &s.shadow.resolution, 256, 8192, "shadow map size in texels");
-    r.addEnum("shadow.filter", &s.shadow.pcfRadius, {"hard", "pcf3x3", "pcf5x5", "pcf7x7"}, "shadow filter");
+    r.addEnum("shadow.filter", &s.shadow.pcfRadius, {"hard", "pcf3x3", "pcf5x5", "pcf7x7", "poisson"},
+              "shadow filter (poisson: 16 rotated Poisson-disk taps over 2 texels)");
     r.addFloat("shadow.constantBias", &s.shadow.constantBias, 0.0f, 20.0f, "constant depth bias in texels");
     r.addFloat("shadow.slopeBias", &s.shadow.slopeBias, 0.0f, 20.0f, "slope-scaled depth bias in texels");
     r.addFloat("shadow.normalOffset", &s.shadow.normalOffset, 0.0f, 20.0f, "normal offset in texels");

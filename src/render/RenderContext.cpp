@@ -252,7 +252,7 @@ gpu::FrameUniforms makeUniforms(const SceneView& view, const RenderSettings& s, 
     u.ambientColor = glm::vec4(s.sun.ambientColor * s.sun.ambientIntensity, 0.0f);
     const float texelWorld = light.width / float(shadowResolution);
     const float texelDepth = texelWorld / light.depthRange;
-    u.shadowParams = {shadowsOn ? 1.0f : 0.0f, float(std::clamp(s.shadow.pcfRadius, 0, 3)), 1.0f / float(shadowResolution),
+    u.shadowParams = {shadowsOn ? 1.0f : 0.0f, float(std::clamp(s.shadow.pcfRadius, 0, 4)), 1.0f / float(shadowResolution),
                       s.shadow.normalOffset * texelWorld};
     u.shadowBias = {s.shadow.constantBias * texelDepth, s.shadow.slopeBias * texelDepth, 10.0f, 0.0f};
     u.skyParams = {std::cos(glm::radians(s.sky.sunDiscDegrees)), s.sky.sunDiscScale, s.sky.glowStrength,
@@ -410,7 +410,7 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
     VkCommandBuffer cmd = frame.cmd;
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame.index);
     SceneConstants base{.debugView = uint32_t(std::clamp(settings.debugView, 0, 7)),
-                        .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 3)),
+                        .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 4)),
                         .shadows = shadowsOn ? 1u : 0u,
                         .countLights = countLights ? 1u : 0u};
     ScenePassInput input;

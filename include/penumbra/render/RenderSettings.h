@@ -29,7 +29,7 @@ struct ShadowSettings {
     // 2048 texels over the default scene's ~30-unit bounds is ~1.5 cm a texel: crisp contact
     // shadows at 16 MiB of D32; larger buys nothing visible there.
     int resolution = 2048;
-    int pcfRadius = 1;           // 0 = hard, 1 = 3x3, 2 = 5x5, 3 = 7x7
+    int pcfRadius = 1;           // 0 = hard, 1 = 3x3, 2 = 5x5, 3 = 7x7, 4 = rotated 16-tap Poisson disk
     // Biases are in shadow-map texels (one texel's world footprint), so they mean the same at
     // every resolution and scene size.
     float constantBias = 1.0f;   // depth offset of the receiver

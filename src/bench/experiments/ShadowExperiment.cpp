@@ -68,7 +68,7 @@ public:
         const std::vector<std::string> resolutions = quick ? std::vector<std::string>{"256", "1024"}
                                                            : std::vector<std::string>{"256", "512", "1024", "2048", "4096", "8192"};
         const std::vector<std::string> filters = quick ? std::vector<std::string>{"hard", "pcf3x3"}
-                                                       : std::vector<std::string>{"hard", "pcf3x3", "pcf5x5", "pcf7x7"};
+                                                       : std::vector<std::string>{"hard", "pcf3x3", "pcf5x5", "pcf7x7", "poisson"};
         std::vector<std::vector<std::pair<std::string, std::string>>> out;
         for (const auto& r : resolutions)
             for (const auto& f : filters)
