@@ -36,7 +36,7 @@ target_compile_definitions(penumbra_engine_objects PUBLIC
   PENUMBRA_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 target_link_libraries(penumbra_engine_objects
   PUBLIC penumbra_core penumbra_reference
-  PRIVATE Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  PRIVATE Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static
           PkgConfig::IMGUI nlohmann_json::nlohmann_json Threads::Threads penumbra_warnings)
 
 add_library(penumbra_window_glfw OBJECT ${PENUMBRA_WINDOW_GLFW_SOURCES})

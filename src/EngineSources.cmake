@@ -21,6 +21,8 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ImGuiOverlay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderCompiler.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/shader/CompilerProcess.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/shader/SpirvValidator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderLibrary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/VkCheck.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/vulkan/VulkanDevice.cpp

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake make g++ pkg-config ccache
-  libglfw3-dev libglm-dev glslang-dev glslang-tools
+  libglfw3-dev libglm-dev glslang-dev glslang-tools spirv-tools
   libvulkan-dev vulkan-tools mesa-vulkan-drivers vulkan-validationlayers
   libimgui-dev libstb-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev
   xvfb xauth assimp-testmodels gnuplot-nox

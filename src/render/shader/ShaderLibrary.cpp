@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/shader/ShaderLibrary.h"
 
+#include "render/shader/SpirvValidator.h"
+
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -58,7 +60,7 @@ std::string defaultShaderCacheDir() {
 
 ShaderLibrary::ShaderLibrary(std::string shaderDir, std::string cacheDir, Log& log)
     : mShaderDir(std::move(shaderDir)), mCacheDir(std::move(cacheDir)), mLog(log),
-      mCompiler({mShaderDir + "/include"}) {}
+      mCompiler({mShaderDir + "/include"}, &mLog) {}
 
 std::string ShaderLibrary::cachePath(const std::string& name) const {
     const std::string path = mShaderDir + "/" + name;
@@ -77,7 +79,8 @@ std::vector<fs::file_time_type> ShaderLibrary::mtimesOf(const std::vector<std::s
 }
 
 // Cache record: magic, dependency count, (path, content hash) per dependency, SPIR-V words.
-// A record is used only when every dependency still has the recorded content hash.
+// A record is used only when every dependency still has the recorded content hash and its
+// SPIR-V passes the same validation as fresh compiler output (a corrupt record is recompiled).
 bool ShaderLibrary::readCache(const std::string& path, Entry& out) const {
     std::string data;
     if (!readFile(path, data)) return false;
@@ -97,7 +100,11 @@ bool ShaderLibrary::readCache(const std::string& path, Entry& out) const {
     if (!take(data, pos, words) || pos + size_t(words) * 4 != data.size() || words == 0) return false;
     out.spirv.resize(words);
     std::memcpy(out.spirv.data(), data.data() + pos, size_t(words) * 4);
-    return out.spirv[0] == 0x07230203u;
+    if (Status valid = validateSpirv(out.spirv, path); !valid) {
+        mLog.warn("shader", valid.error().message + "\n(the cached SPIR-V is ignored; recompiling)");
+        return false;
+    }
+    return true;
 }
 
 void ShaderLibrary::writeCache(const std::string& path, const Entry& entry) const {
@@ -134,6 +141,7 @@ Result<ShaderLibrary::Entry> ShaderLibrary::load(const std::string& name) {
         auto compiled = mCompiler.compileFile(path);
         mCompiles++;
         if (!compiled) return compiled.error();
+        if (!compiled->infoLog.empty()) mLog.warn("shader", path + ":\n" + compiled->infoLog);
         entry.spirv = std::move(compiled->spirv);
         entry.dependencies = std::move(compiled->dependencies);
         writeCache(cache, entry);
@@ -161,7 +169,8 @@ std::vector<std::string> ShaderLibrary::pollChanges() {
         if (!fresh) {
             // Keep the last good SPIR-V; remember the new mtimes so the error is logged once.
             entry.mtimes = mtimesOf(entry.dependencies);
-            mLog.error("shader", fresh.error().message + "\n(keeping the previous version of " + name + ")");
+            mLog.error("shader", fresh.error().message + "\n(the previous version of " + name +
+                                     " and its pipelines stay in use)");
             continue;
         }
         entry = std::move(*fresh);
