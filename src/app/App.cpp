@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 
 namespace penumbra {
@@ -72,7 +73,14 @@ int App::init() {
                         .deviceSubstring = mOptions.device,
                         .ui = ui,
                         .vsync = mSettings.vsync,
-                        .lightingProfiles = loadInstalledLightingProfiles(mLog)};
+                        .lightingProfiles = loadInstalledLightingProfiles(mLog),
+                        .onFatal = [this](bool deviceLost) {
+                            const char* why = deviceLost ? "the GPU device was lost" : "out of memory";
+                            if (mRender && mLoaded.camera) writeRecovery(why); // a scene is open
+                            else std::fprintf(stderr, "penumbra: %s during start-up\n", why);
+                            std::fflush(nullptr);
+                            std::_Exit(deviceLost ? kExitDeviceLost : kExitOutOfMemory);
+                        }};
     auto render = RenderContext::create(config, mLog);
     if (!render) {
         std::fprintf(stderr, "penumbra: %s\n", render.error().message.c_str());

@@ -16,6 +16,8 @@ inline constexpr int kExitFailure = 1; // runtime failure: scene, device, render
 inline constexpr int kExitUsage = 2;   // bad command line, including a rejected --set
 inline constexpr int kExitValidation = 3; // the validation layer reported at least one message
 inline constexpr int kExitInterrupted = 4; // stopped by SIGTERM or SIGINT (after a recovery autosave)
+inline constexpr int kExitDeviceLost = 5;   // the GPU device was lost (after a recovery autosave)
+inline constexpr int kExitOutOfMemory = 6;  // GPU or host memory ran out (after a recovery autosave)
 
 inline constexpr uint32_t kMaxImageDimension = 16384;
 inline constexpr uint32_t kMaxFrames = 10'000'000;

@@ -64,6 +64,7 @@ Result<std::vector<std::string>> RenderContext::listDevices(Log& log) {
 }
 
 Status RenderContext::init() {
+    if (mConfig.onFatal) setFatalHandler(mConfig.onFatal);
     DeviceConfig dc;
     dc.validation = mConfig.validation;
     dc.deviceSubstring = mConfig.deviceSubstring;
@@ -116,7 +117,18 @@ Status RenderContext::init() {
     return {};
 }
 
+void RenderContext::setFatalHandler(FatalHandler handler) {
+    mFatalHandler = std::move(handler);
+    setVulkanFatalHandler(
+        [](void* context, VkResult result) {
+            auto* self = static_cast<RenderContext*>(context);
+            if (self->mFatalHandler) self->mFatalHandler(result == VK_ERROR_DEVICE_LOST);
+        },
+        this);
+}
+
 RenderContext::~RenderContext() {
+    setVulkanFatalHandler(nullptr, nullptr);
     if (!mDevice) return;
     if (mFrames) mFrames->waitIdle();
     // Reverse creation order; every member below needs the device.

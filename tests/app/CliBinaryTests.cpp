@@ -276,5 +276,50 @@ TEST(CliBinary, SigtermWritesARecoveryAutosaveThatTheNextStartOffers) {
     unsetenv("PENUMBRA_RECOVERY_DIR");
 }
 
+// Faults injected at the N-th checked Vulkan call (PENUMBRA_INJECT_VK_FAULT) end the process
+// cleanly with a distinct code after the recovery autosave; none hangs or aborts.
+TEST(CliBinary, DeviceLossAndOutOfMemoryExitCleanlyAfterTheAutosave) {
+    const std::string dir = outputPath("fault-recovery");
+    setenv("PENUMBRA_RECOVERY_DIR", dir.c_str(), 1);
+    struct Case {
+        const char* fault;
+        int exitCode;
+        const char* says;
+    };
+    for (const Case& c : {Case{"device-lost@2000", 5, "device was lost"}, Case{"oom@2500", 6, "out of memory"},
+                          Case{"device-lost@3", 5, "during start-up"}}) {
+        std::filesystem::remove_all(dir);
+        setenv("PENUMBRA_INJECT_VK_FAULT", c.fault, 1);
+        const RunResult r = runPenumbra({"--headless", "--frames", "1000000", "--size", "64x36"});
+        unsetenv("PENUMBRA_INJECT_VK_FAULT");
+        EXPECT_EQ(r.exitCode, c.exitCode) << c.fault << "\n" << r;
+        EXPECT_NE(r.err.find(c.says), std::string::npos) << c.fault << "\n" << r;
+        const bool inLoop = std::string(c.fault).find("@3") == std::string::npos;
+        EXPECT_EQ(std::filesystem::exists(dir + "/default.recovery.json"), inLoop) << c.fault;
+    }
+    unsetenv("PENUMBRA_RECOVERY_DIR");
+}
+
+TEST(CliBinary, NoDriverAndAMissingValidationLayerAreClearErrors) {
+    const std::string icd = envOr("VK_ICD_FILENAMES", ""), driver = envOr("VK_DRIVER_FILES", "");
+    setenv("VK_ICD_FILENAMES", "/nonexistent/icd.json", 1);
+    setenv("VK_DRIVER_FILES", "/nonexistent/icd.json", 1);
+    const RunResult noDriver = runPenumbra({"--headless", "--frames", "1", "--size", "32x32"});
+    setenv("VK_ICD_FILENAMES", icd.c_str(), 1);
+    setenv("VK_DRIVER_FILES", driver.c_str(), 1);
+    EXPECT_EQ(noDriver.exitCode, 1) << noDriver;
+    EXPECT_NE(noDriver.err.find("no Vulkan 1.3 driver found"), std::string::npos) << noDriver;
+
+    const std::string dataDirs = envOr("XDG_DATA_DIRS", "");
+    setenv("XDG_DATA_DIRS", "/nonexistent", 1); // where the loader looks for layer manifests
+    setenv("VK_LAYER_PATH", "/nonexistent", 1);
+    const RunResult noLayer = runPenumbra({"--headless", "--validation", "--frames", "1", "--size", "32x32"});
+    if (dataDirs.empty()) unsetenv("XDG_DATA_DIRS");
+    else setenv("XDG_DATA_DIRS", dataDirs.c_str(), 1);
+    unsetenv("VK_LAYER_PATH");
+    EXPECT_EQ(noLayer.exitCode, 2) << noLayer;
+    EXPECT_NE(noLayer.err.find("VK_LAYER_KHRONOS_validation is not installed"), std::string::npos) << noLayer;
+}
+
 } // namespace
 } // namespace penumbra

@@ -11,6 +11,7 @@
 #include "penumbra/render/SceneView.h"
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ struct RenderConfig {
     bool vsync = true;
     std::string shaderCacheDir; // empty: defaultShaderCacheDir()
     std::vector<LightingProfile> lightingProfiles; // for render.pipeline=auto; empty: the built-in default
+    // Device lost or out of memory, from start-up on (see RenderContext::setFatalHandler).
+    std::function<void(bool deviceLost)> onFatal;
 };
 
 // Prepass: the Forward+ depth pre-pass or the deferred G-buffer; LightCull: tile or cluster
@@ -129,6 +132,11 @@ public:
     void notifyWindowResized();
     void waitIdle();
 
+    // Called when the device is lost or out of memory (a fatal error: the process aborts after
+    // it unless the handler ends it). `deviceLost` distinguishes the two.
+    using FatalHandler = std::function<void(bool deviceLost)>;
+    void setFatalHandler(FatalHandler handler);
+
     RenderStats stats() const;
     uint64_t validationMessageCount() const;
     std::string deviceName() const;
@@ -173,6 +181,7 @@ private:
     uint64_t mShadowKey = 0; // what the current shadow map shows; 0 = nothing valid
     uint32_t mCellCapacity = 64;
     RenderStats mLightStats;  // the light fields of stats()
+    FatalHandler mFatalHandler;
 };
 
 } // namespace penumbra

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace penumbra {
 
@@ -37,10 +38,53 @@ const char* vkResultName(VkResult result) {
     }
 }
 
+namespace {
+
+struct FatalState {
+    VulkanFatalHandler handler = nullptr;
+    void* context = nullptr;
+};
+FatalState gFatal;
+
+struct InjectionState {
+    bool parsed = false;
+    VkResult result = VK_SUCCESS;
+    uint64_t at = 0;
+    uint64_t calls = 0;
+};
+InjectionState gInjection;
+
+void parseInjection() {
+    gInjection.parsed = true;
+    const char* spec = std::getenv("PENUMBRA_INJECT_VK_FAULT");
+    if (!spec || !*spec) return;
+    const std::string s(spec);
+    const size_t at = s.find('@');
+    if (at == std::string::npos) return;
+    const std::string kind = s.substr(0, at);
+    gInjection.result = kind == "device-lost" ? VK_ERROR_DEVICE_LOST
+                        : kind == "oom"       ? VK_ERROR_OUT_OF_DEVICE_MEMORY
+                                              : VK_SUCCESS;
+    gInjection.at = std::strtoull(s.c_str() + at + 1, nullptr, 10);
+}
+
+} // namespace
+
+void setVulkanFatalHandler(VulkanFatalHandler handler, void* context) { gFatal = {handler, context}; }
+
+VkResult injectVulkanFault(VkResult actual) {
+    if (!gInjection.parsed) parseInjection();
+    if (gInjection.result == VK_SUCCESS) return actual;
+    return ++gInjection.calls == gInjection.at ? gInjection.result : actual;
+}
+
 void vkCheckFailed(VkResult result, const char* expr, const char* file, int line) {
     std::fprintf(stderr, "[fatal] vulkan: %s returned %s (%d) at %s:%d\n", expr, vkResultName(result),
                  static_cast<int>(result), file, line);
     std::fflush(stderr);
+    const bool recoverable = result == VK_ERROR_DEVICE_LOST || result == VK_ERROR_OUT_OF_DEVICE_MEMORY ||
+                             result == VK_ERROR_OUT_OF_HOST_MEMORY;
+    if (recoverable && gFatal.handler) gFatal.handler(gFatal.context, result);
     std::abort();
 }
 
