@@ -58,11 +58,12 @@ protected:
         return e;
     }
 
-    Entity spot(glm::vec3 p, glm::vec3 dir, glm::vec3 color, float intensity, float range) {
+    Entity spot(glm::vec3 p, glm::vec3 dir, glm::vec3 color, float intensity, float range, float innerDeg = 20.0f,
+                float outerDeg = 35.0f) {
         Entity e = mScene.createEntity("spot");
         mScene.add(e, Transform{.position = p, .rotation = glm::quatLookAt(glm::normalize(dir), std::abs(dir.y) > 0.99f * glm::length(dir) ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0))});
         mScene.add(e, Light{.type = LightType::Spot, .color = color, .intensity = intensity, .range = range,
-                            .innerConeRad = glm::radians(20.0f), .outerConeRad = glm::radians(35.0f)});
+                            .innerConeRad = glm::radians(innerDeg), .outerConeRad = glm::radians(outerDeg)});
         return e;
     }
 
@@ -89,6 +90,7 @@ protected:
 
     void expectPipelinesMatchForward(const std::string& name) {
         const Image8 forward = render(LightPipeline::Forward);
+        (void)writePng(outDir() + "/lights-" + name + "-forward.png", forward);
         for (LightPipeline p : {LightPipeline::ForwardPlus, LightPipeline::Deferred, LightPipeline::Clustered}) {
             const Image8 image = render(p);
             const CompareResult r = compareImages(image, forward, 1);
@@ -132,6 +134,11 @@ TEST_F(LightPipelines, MatchForwardWithZeroRadiusAndScreenCoveringLights) {
     spot({-1.0f, 2.0f, 2.0f}, {0.0f, -1.0f, 0.0f}, {1.0f, 1.0f, 1.0f}, 5.0f, 0.0f);
     point({0.0f, 6.0f, 2.0f}, {0.4f, 0.4f, 0.5f}, 8.0f, 1000.0f);    // covers the screen
     point({3.0f, 2.0f, -2.0f}, {0.6f, 0.3f, 0.2f}, 6.0f, 500.0f);
+    // Spots are culled by the sphere around their cone: narrow, wide (over 45 degrees) and a half space.
+    spot({-2.0f, 1.5f, 3.0f}, {0.3f, -1.0f, 0.2f}, {0.2f, 1.0f, 0.4f}, 40.0f, 4.0f, 5.0f, 12.0f);
+    spot({2.0f, 1.2f, 1.0f}, {-0.5f, -1.0f, 0.3f}, {1.0f, 0.4f, 1.0f}, 40.0f, 3.0f, 50.0f, 70.0f);
+    spot({-3.0f, 0.6f, -1.0f}, {1.0f, -0.2f, 0.0f}, {0.5f, 0.8f, 1.0f}, 40.0f, 3.0f, 80.0f, 95.0f);
+    spot({0.0f, 0.8f, 2.0f}, {0.0f, -1.0f, 0.0f}, {1.0f, 0.9f, 0.3f}, 40.0f, 5.0f, 15.0f, 25.0f); // lit near its apex
     scatter(8, 2.0f);
     expectPipelinesMatchForward("ranges");
 }
