@@ -62,7 +62,7 @@ class ShadowExperiment final : public Experiment {
 public:
     std::string name() const override { return "shadows"; }
     std::string description() const override {
-        return "shadow-map resolution 256..8192 x filter (hard, PCF 3x3/5x5/7x7): misclassification and HDR RMSE vs ms";
+        return "shadow-map resolution 256..8192 x filter (hard, PCF 3x3/5x5/7x7, rotated Poisson): misclassification and HDR RMSE vs ms";
     }
     std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const override {
         const std::vector<std::string> resolutions = quick ? std::vector<std::string>{"256", "1024"}
