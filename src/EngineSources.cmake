@@ -16,6 +16,7 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/MaterialDrawer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/LightBuffers.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/LightPlan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/FrameUniformsBuilder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/LightingProfile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/SceneTargets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp

@@ -35,7 +35,7 @@ public:
     // slot's buffers when needed (its set is rewritten: legal once its fence was waited on).
     void record(VkCommandBuffer cmd, uint32_t index, const std::vector<LocalLight>& lights);
     // Makes the host able to read the counters after the frame's fence.
-    void recordHostRead(VkCommandBuffer cmd, uint32_t index);
+    static void recordHostRead(VkCommandBuffer cmd);
 
     // Whether the grid must be reallocated to hold `cells` cells of `capacity` indices.
     bool gridTooSmall(uint32_t cells, uint32_t capacity) const;

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#include "render/FrameUniformsBuilder.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace penumbra {
+
+uint64_t shadowMapKey(const SceneView& view, const glm::mat4& lightViewProj, uint32_t resolution) {
+    uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* data, size_t size) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (size_t i = 0; i < size; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    mix(&lightViewProj, sizeof(lightViewProj));
+    mix(&resolution, sizeof(resolution));
+    for (const DrawItem& d : view.draws) {
+        if (!d.castShadows) continue;
+        mix(&d.mesh.bits, sizeof(d.mesh.bits));
+        mix(&d.world, sizeof(d.world));
+    }
+    return h ? h : 1;
+}
+
+gpu::FrameUniforms makeFrameUniforms(const SceneView& view, const RenderSettings& s, const ShadowPass::LightFit& light,
+                                     uint32_t shadowResolution, bool shadowsOn, VkExtent2D extent,
+                                     const LightPlan& plan, uint32_t cellCapacity) {
+    gpu::FrameUniforms u{};
+    u.view = view.view;
+    u.proj = view.proj;
+    u.viewProj = view.proj * view.view;
+    u.invViewProj = glm::inverse(u.viewProj);
+    u.lightViewProj = light.viewProj;
+    u.cameraPosition = glm::vec4(view.cameraPosition, float(view.time));
+    u.sunDirection = glm::vec4(glm::normalize(view.sunDirection), view.sunIntensity);
+    u.sunColor = glm::vec4(view.sunColor, 0.0f);
+    u.ambientColor = glm::vec4(s.sun.ambientColor * s.sun.ambientIntensity, 0.0f);
+    const float texelWorld = light.width / float(shadowResolution);
+    const float texelDepth = texelWorld / light.depthRange;
+    u.shadowParams = {shadowsOn ? 1.0f : 0.0f, float(std::clamp(s.shadow.pcfRadius, 0, 4)), 1.0f / float(shadowResolution),
+                      s.shadow.normalOffset * texelWorld};
+    u.shadowBias = {s.shadow.constantBias * texelDepth, s.shadow.slopeBias * texelDepth, 10.0f, 0.0f};
+    u.skyParams = {std::cos(glm::radians(s.sky.sunDiscDegrees)), s.sky.sunDiscScale, s.sky.glowStrength,
+                   s.sky.glowExponent};
+    u.skyHorizon = {1.0f, 1.0f, 1.0f, 0.0f};
+    u.debug = {s.debugView, int(extent.width), int(extent.height), 0};
+    u.invProj = glm::inverse(view.proj);
+    u.lightInfo = {int(view.lights.size()), int(plan.cellsX), int(plan.cellsY), int(cellCapacity)};
+    const float nearPlane = std::max(view.nearPlane, 1e-4f), farPlane = std::max(view.farPlane, nearPlane * 1.001f);
+    // Slices cover the depths the scene's bounds occupy, not all of near..far: with a far plane
+    // 10^4 times the near one most slices would lie where nothing is.
+    float lo = farPlane, hi = nearPlane;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 c{(i & 1) ? view.boundsMax.x : view.boundsMin.x, (i & 2) ? view.boundsMax.y : view.boundsMin.y,
+                          (i & 4) ? view.boundsMax.z : view.boundsMin.z};
+        const float depth = -(view.view * glm::vec4(c, 1.0f)).z;
+        lo = std::min(lo, depth);
+        hi = std::max(hi, depth);
+    }
+    lo = std::clamp(lo, nearPlane, farPlane);
+    hi = std::clamp(hi, lo * 1.001f, farPlane);
+    u.clusterInfo = {lo, hi, float(PENUMBRA_CLUSTERS_Z) / std::log(hi / lo), 0.0f};
+    u.depthRange = {nearPlane, farPlane, 0.0f, 0.0f};
+    u.gridInfo = {int(plan.cells), PENUMBRA_CLUSTERS_Z, 0, 0};
+    return u;
+}
+
+gpu::WaterUniforms makeWaterUniforms(const WaterSettings& w) {
+    gpu::WaterUniforms u{};
+    int count = 0;
+    const auto terms = gerstnerTerms(w, count);
+    for (int i = 0; i < count; ++i) {
+        const GerstnerTerm& t = terms[size_t(i)];
+        u.waves[i] = {t.direction.x, t.direction.y, t.amplitude, t.wavenumber};
+        u.phase[i] = {t.phaseRate, t.q, 0.0f, 0.0f};
+    }
+    u.count = {w.enabled ? count : 0, 0, 0, 0};
+    u.deepColor = glm::vec4(w.deepColor, w.fresnelF0);
+    u.shallowColor = glm::vec4(w.shallowColor, w.sunShininess);
+    return u;
+}
+
+
+} // namespace penumbra
