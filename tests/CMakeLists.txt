@@ -56,3 +56,4 @@ penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference SOURCES
 
 include(${CMAKE_CURRENT_LIST_DIR}/GpuTests.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/fuzz/Replay.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/soak/Soak.cmake)
