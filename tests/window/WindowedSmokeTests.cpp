@@ -213,6 +213,25 @@ TEST_F(WindowedTest, RendersResizesIconifiesAndCapturesWithoutValidationMessages
     destroyAll();
 }
 
+// A resize storm: 40 sizes in quick succession, most without a frame between them, some tiny,
+// then the window settles and frames must draw at its final size with no validation message.
+TEST_F(WindowedTest, ResizeStormSettlesWithoutValidationMessages) {
+    ASSERT_NO_FATAL_FAILURE(startRender(false));
+    ASSERT_TRUE(frame());
+    uint32_t seed = 12345;
+    auto next = [&seed](uint32_t lo, uint32_t hi) {
+        seed = seed * 1664525u + 1013904223u;
+        return lo + (seed >> 8) % (hi - lo + 1);
+    };
+    for (int i = 0; i < 40; ++i) {
+        mWindow->setSize(next(1, 480), next(1, 360));
+        if (i % 3 == 0) (void)frame(); // may skip while the swapchain is out of date
+    }
+    resizeAndRender(320, 180);
+    EXPECT_EQ(mRender->validationMessageCount(), 0u);
+    destroyAll();
+}
+
 TEST_F(WindowedTest, EditorUiRendersWindowedWithoutValidationMessages) {
     ASSERT_NO_FATAL_FAILURE(startRender(true));
     ASSERT_TRUE(mEditor->visible());
