@@ -14,6 +14,7 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 0) out vec4 outAlbedo;
 layout(location = 1) out vec4 outNormal;
+layout(location = 2) out vec4 outPosition;
 
 void main() {
     vec3 albedo = draw.baseColor.rgb;
@@ -22,4 +23,5 @@ void main() {
     if (!gl_FrontFacing) n = -n;
     outAlbedo = vec4(albedo, draw.material.x);
     outNormal = vec4(octEncode(n), draw.material.y, draw.material.w);
+    outPosition = vec4(inWorldPos, 1.0);
 }

@@ -11,6 +11,7 @@ layout(constant_id = 5) const bool kCountLights = false;
 layout(set = 1, binding = 0) uniform sampler2D sceneDepth;
 layout(set = 1, binding = 1) uniform sampler2D gbufferAlbedo;
 layout(set = 1, binding = 2) uniform sampler2D gbufferNormal;
+layout(set = 1, binding = 4) uniform sampler2D gbufferPosition;
 
 // Radiance of pixel px; alpha 0 where nothing was drawn (the sky pass fills those).
 vec4 shadeDeferred(ivec2 px) {
@@ -21,9 +22,7 @@ vec4 shadeDeferred(ivec2 px) {
     vec3 albedo = g0.rgb;
     vec3 n = octDecode(g1.xy);
     vec2 fragCoord = vec2(px) + 0.5;
-    vec2 ndc = fragCoord / vec2(frame.debug.yz) * 2.0 - 1.0;
-    vec4 w = frame.invViewProj * vec4(ndc, depth, 1.0);
-    vec3 p = w.xyz / w.w;
+    vec3 p = texelFetch(gbufferPosition, px, 0).xyz;
     vec3 v = normalize(frame.cameraPosition.xyz - p);
     float shadow = shadowFactor(p, n);
     vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, g1.z, shadow);

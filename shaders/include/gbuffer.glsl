@@ -4,6 +4,7 @@
 // G-buffer of the deferred pipeline:
 //   0 (RGBA16F): rgb albedo (linear), a = specular strength
 //   1 (RGBA32F): xy octahedral unit normal, z = shininess, w = emissive scale
+//   2 (RGBA32F): xyz world position (depth alone is too coarse for lights near surfaces)
 // with depth from the scene's depth buffer.
 
 vec2 signNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }

@@ -28,13 +28,14 @@ const std::vector<BindingDesc> kFrameBindings{
     {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // light grid
     {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // light counters
 };
-// Set 1 of the light compute passes: scene depth, the two G-buffer targets, the HDR target.
+// Set 1 of the light compute passes: scene depth, the G-buffer targets, the HDR target.
 // (deferred.frag reads the first three too).
 const std::vector<BindingDesc> kComputeBindings{
     {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+    {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // G-buffer world positions
 };
 constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write
 constexpr uint32_t kSkyFaceSize = 32;

@@ -37,16 +37,23 @@ void SceneTargets::create(VkExtent2D extent) {
     writeStorageImage(mDevice, mComputeSet, 3, mHdr.view);
     // Until the G-buffer exists its bindings hold the depth view: no pass reads them then, but
     // every binding of a bound set must be valid (lavapipe dereferences them all).
-    for (uint32_t b = 1; b <= 2; ++b)
+    for (uint32_t b : {1u, 2u, 4u})
         writeImage(mDevice, mComputeSet, b, mDepth.view, mNearest, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
 }
 
+namespace {
+constexpr VkFormat kFormats[kGBufferTargets] = {kGBufferFormat, kGBufferNormalFormat, kGBufferPositionFormat};
+constexpr const char* kNames[kGBufferTargets] = {"penumbra.gbuffer.albedo", "penumbra.gbuffer.normal",
+                                                 "penumbra.gbuffer.position"};
+constexpr uint32_t kBindings[kGBufferTargets] = {1, 2, 4}; // set 1 of the light passes
+} // namespace
+
 void SceneTargets::createGBuffer() {
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < kGBufferTargets; ++i) {
         mGBuffer[i] = mResources.createImage(
-            {.extent = extent(), .format = i == 0 ? kGBufferFormat : kGBufferNormalFormat, .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
-            i == 0 ? "penumbra.gbuffer.albedo" : "penumbra.gbuffer.normal");
-        writeImage(mDevice, mComputeSet, uint32_t(1 + i), mGBuffer[i].view, mNearest);
+            {.extent = extent(), .format = kFormats[i], .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
+            kNames[i]);
+        writeImage(mDevice, mComputeSet, kBindings[i], mGBuffer[i].view, mNearest);
     }
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "render/ResourceManager.h"
 #include "render/vulkan/GpuResources.h"
 
 namespace penumbra {
@@ -41,7 +42,7 @@ private:
     GpuResources& mResources;
     GpuImage mHdr;
     GpuImage mDepth;
-    GpuImage mGBuffer[2];
+    GpuImage mGBuffer[kGBufferTargets];
     VkSampler mNearest = VK_NULL_HANDLE;
     VkDescriptorPool mPool = VK_NULL_HANDLE;
     VkDescriptorSet mComputeSet = VK_NULL_HANDLE;

@@ -23,7 +23,7 @@ void GeometryPass::record(VkCommandBuffer cmd, MaterialPass pass, const SceneCon
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
     std::vector<VkRenderingAttachmentInfo> colors;
     if (gbuffer) {
-        for (int i = 0; i < 2; ++i) {
+        for (int i = 0; i < kGBufferTargets; ++i) {
             transitionImage(cmd, targets.gbuffer(i), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                             kReaders, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
@@ -63,7 +63,7 @@ void GeometryPass::record(VkCommandBuffer cmd, MaterialPass pass, const SceneCon
                     VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kReaders, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     if (gbuffer)
-        for (int i = 0; i < 2; ++i)
+        for (int i = 0; i < kGBufferTargets; ++i)
             transitionImage(cmd, targets.gbuffer(i), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
