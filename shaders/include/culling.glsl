@@ -47,29 +47,14 @@ Cell frustumPiece(vec2 p0, vec2 p1, float z0, float z1) {
     return cell;
 }
 
-// World-space bounding sphere of what a light reaches: its range sphere, or for a spot the
-// smallest sphere around its cone (axis length = range, half-angle = the outer cone).
-vec4 lightBounds(GpuLight light) {
-    float range = light.positionRange.w;
-    vec3 p = light.positionRange.xyz;
-    float cosOuter = light.color.w;
-    if (cosOuter < -1.0 || cosOuter <= 0.0) return vec4(p, range); // point, or a cone of 90 degrees or more
-    vec3 axis = light.direction.xyz;
-    if (cosOuter >= 0.70710678) { // under 45 degrees: apex and rim on the sphere
-        float r = range / (2.0 * cosOuter);
-        return vec4(p + axis * r, r);
-    }
-    float sinOuter = sqrt(max(0.0, 1.0 - cosOuter * cosOuter));
-    return vec4(p + axis * (range * cosOuter), range * sinOuter); // the rim's circle is a great circle
-}
-
 // Whether the light's bounding sphere touches the cell (view space).
 bool lightTouchesCell(GpuLight light, Cell cell) {
     float range = light.positionRange.w;
     if (!(range > 0.0)) return false;
-    vec4 bounds = lightBounds(light);
-    vec3 c = (frame.view * vec4(bounds.xyz, 1.0)).xyz;
-    float r = bounds.w * 1.0001 + 1e-4;
+    // Computed on the CPU once a frame (LightBuffers): a point light's range sphere, a spot's
+    // sphere around its cone.
+    vec3 c = light.viewBounds.xyz;
+    float r = light.viewBounds.w * 1.0001 + 1e-4;
     vec3 d = max(cell.lo - c, vec3(0.0)) + max(c - cell.hi, vec3(0.0));
     if (dot(d, d) > r * r) return false;
     // Widened by a relative margin too: the planes pass through the eye, so rounding grows with distance.

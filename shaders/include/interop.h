@@ -72,6 +72,7 @@ struct GpuLight {
     vec4 positionRange;   // xyz position, w = range (no light at or beyond it; <= 0: none at all)
     vec4 color;           // rgb radiance scale (colour * intensity), w = cos(outer cone angle); < -1: point light
     vec4 direction;       // xyz unit cone axis (spot), w = cos(inner cone angle)
+    vec4 viewBounds;      // view-space bounding sphere of what it reaches (xyz centre, w radius), for culling
 };
 
 #define PENUMBRA_MAX_WAVES 64
@@ -98,7 +99,7 @@ struct PostPush {
 #ifdef __cplusplus
 } // namespace penumbra::gpu
 static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 8 * 16 + 5 * 16);
-static_assert(sizeof(penumbra::gpu::GpuLight) == 48);
+static_assert(sizeof(penumbra::gpu::GpuLight) == 64);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);
 static_assert(PENUMBRA_MAX_WAVES == penumbra::kMaxGerstnerWaves);

@@ -8,6 +8,7 @@
 #include "interop.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -17,15 +18,28 @@ namespace {
 constexpr uint32_t kMinLightCapacity = 256;
 constexpr VkDeviceSize kCounterWords = 4 + PENUMBRA_EVAL_COUNTERS;
 
-gpu::GpuLight toGpu(const LocalLight& l) {
+gpu::GpuLight toGpu(const LocalLight& l, const glm::mat4& view) {
     gpu::GpuLight g{};
     g.positionRange = glm::vec4(l.position, l.range);
     g.color = glm::vec4(l.radiance, l.spot ? std::clamp(l.cosOuter, -1.0f, 1.0f) : -2.0f);
     g.direction = glm::vec4(l.direction, l.cosInner);
+    const glm::vec4 bounds = lightBoundingSphere(l);
+    g.viewBounds = glm::vec4(glm::vec3(view * glm::vec4(glm::vec3(bounds), 1.0f)), bounds.w);
     return g;
 }
 
 } // namespace
+
+glm::vec4 lightBoundingSphere(const LocalLight& l) {
+    const float cosOuter = std::clamp(l.cosOuter, -1.0f, 1.0f);
+    if (!l.spot || cosOuter <= 0.0f) return glm::vec4(l.position, l.range); // points, cones of 90 degrees or more
+    if (cosOuter >= 0.70710678f) { // under 45 degrees: the sphere through the apex and the rim
+        const float r = l.range / (2.0f * cosOuter);
+        return glm::vec4(l.position + l.direction * r, r);
+    }
+    const float sinOuter = std::sqrt(std::max(0.0f, 1.0f - cosOuter * cosOuter)); // the rim is a great circle
+    return glm::vec4(l.position + l.direction * (l.range * cosOuter), l.range * sinOuter);
+}
 
 LightBuffers::LightBuffers(VulkanDevice& device, GpuResources& resources, FrameResources& frame)
     : mDevice(device), mResources(resources), mFrame(frame) {
@@ -72,7 +86,8 @@ LightCounterValues LightBuffers::counters(uint32_t index) const {
     return v;
 }
 
-void LightBuffers::record(VkCommandBuffer cmd, uint32_t index, const std::vector<LocalLight>& lights) {
+void LightBuffers::record(VkCommandBuffer cmd, uint32_t index, const std::vector<LocalLight>& lights,
+                          const glm::mat4& view) {
     PerFrame& f = mFrames[index];
     if (lights.size() > f.capacity) {
         uint32_t capacity = f.capacity;
@@ -86,7 +101,7 @@ void LightBuffers::record(VkCommandBuffer cmd, uint32_t index, const std::vector
     vkCmdFillBuffer(cmd, f.counters.buffer, 0, kCounterWords * 4, 0);
     if (!lights.empty()) {
         auto* dst = static_cast<gpu::GpuLight*>(f.staging.mapped());
-        for (size_t i = 0; i < lights.size(); ++i) dst[i] = toGpu(lights[i]);
+        for (size_t i = 0; i < lights.size(); ++i) dst[i] = toGpu(lights[i], view);
         const VkBufferCopy copy{0, 0, lights.size() * sizeof(gpu::GpuLight)};
         vkCmdCopyBuffer(cmd, f.staging.buffer, f.lights.buffer, 1, &copy);
     }

@@ -19,6 +19,10 @@ struct LightCounterValues {
     uint64_t evaluated = 0;     // lights evaluated summed over pixels (counting variants only)
 };
 
+// World-space bounding sphere (xyz centre, w radius) of what a light reaches: its range sphere,
+// or for a spot the smallest sphere around its cone (axis length = range, half-angle = outer).
+glm::vec4 lightBoundingSphere(const LocalLight& light);
+
 // Point and spot lights on the GPU (bindings 6-8 of every frame set): a device-local copy per
 // frame in flight, uploaded through a staging buffer; one light grid (per-cell counts and index
 // lists) the cull passes rewrite each frame; and per-frame counters read back by the host.
@@ -33,7 +37,7 @@ public:
     LightCounterValues counters(uint32_t index) const;
     // Records the upload of `lights` into slot `index` and the reset of its counters. Grows the
     // slot's buffers when needed (its set is rewritten: legal once its fence was waited on).
-    void record(VkCommandBuffer cmd, uint32_t index, const std::vector<LocalLight>& lights);
+    void record(VkCommandBuffer cmd, uint32_t index, const std::vector<LocalLight>& lights, const glm::mat4& view);
     // Makes the host able to read the counters after the frame's fence.
     static void recordHostRead(VkCommandBuffer cmd);
 

@@ -295,7 +295,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     std::memcpy(mFrameResources->waterUniforms(frame->index), &water, sizeof(water));
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame->index);
     VkCommandBuffer cmd = frame->cmd;
-    mLightBuffers->record(cmd, frame->index, view.lights);
+    mLightBuffers->record(cmd, frame->index, view.lights, view.view);
 
     const uint64_t key = shadowsOn ? shadowMapKey(view, light.viewProj, shadowRes) : 0;
     if (shadowsOn && !(settings.shadow.cacheStatic && key == mShadowKey)) {
