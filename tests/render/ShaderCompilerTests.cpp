@@ -4,6 +4,7 @@
 #include "render/shader/ShaderLibrary.h"
 #include "render/shader/SpirvValidator.h"
 #include "support/HeadlessFixture.h"
+#include "support/ScopedEnv.h"
 
 #include <gtest/gtest.h>
 
@@ -41,23 +42,6 @@ std::string readFile(const fs::path& p) {
     ss << in.rdbuf();
     return ss.str();
 }
-
-// Sets an environment variable for one scope (the compiler's test hooks are read in the child).
-class ScopedEnv {
-public:
-    ScopedEnv(const char* name, const char* value) : mName(name) {
-        if (const char* old = std::getenv(name)) mOld = old;
-        setenv(name, value, 1);
-    }
-    ~ScopedEnv() {
-        if (mOld) setenv(mName, mOld->c_str(), 1);
-        else unsetenv(mName);
-    }
-
-private:
-    const char* mName;
-    std::optional<std::string> mOld;
-};
 
 // True when this process has no child left, running or unreaped.
 bool noChildProcesses() { return waitpid(-1, nullptr, WNOHANG) < 0 && errno == ECHILD; }

@@ -12,6 +12,7 @@
 #include "penumbra/core/ParameterRegistry.h"
 #include "penumbra/hierarchy/Primitives.h"
 #include "support/HeadlessFixture.h"
+#include "support/ScopedEnv.h"
 
 #include <gtest/gtest.h>
 
@@ -84,24 +85,6 @@ std::string readFile(const fs::path& p) {
 }
 
 void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::trunc) << text; }
-
-class ScopedEnv {
-public:
-    ScopedEnv(const char* name, const char* value) : mName(name) {
-        if (const char* old = std::getenv(name)) mOld = old;
-        setenv(name, value, 1);
-    }
-    ~ScopedEnv() {
-        if (mOld) setenv(mName, mOld->c_str(), 1);
-        else unsetenv(mName);
-    }
-    ScopedEnv(const ScopedEnv&) = delete;
-    ScopedEnv& operator=(const ScopedEnv&) = delete;
-
-private:
-    const char* mName;
-    std::optional<std::string> mOld;
-};
 
 struct Snapshot {
     uint32_t frame = 0;

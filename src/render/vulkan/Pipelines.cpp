@@ -205,27 +205,27 @@ VkDescriptorSet allocateSet(VulkanDevice& device, VkDescriptorPool pool, VkDescr
     return set;
 }
 
-void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler,
-                VkImageLayout layout) {
-    VkDescriptorImageInfo info{sampler, view, layout};
+namespace {
+void writeImageDescriptor(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkDescriptorImageInfo info,
+                          VkDescriptorType type) {
     VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                            .dstSet = set,
                            .dstBinding = binding,
                            .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           .descriptorType = type,
                            .pImageInfo = &info};
     vkUpdateDescriptorSets(device.device(), 1, &w, 0, nullptr);
 }
+} // namespace
+
+void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler,
+                VkImageLayout layout) {
+    writeImageDescriptor(device, set, binding, {sampler, view, layout}, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+}
 
 void writeStorageImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view) {
-    VkDescriptorImageInfo info{VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                           .dstSet = set,
-                           .dstBinding = binding,
-                           .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                           .pImageInfo = &info};
-    vkUpdateDescriptorSets(device.device(), 1, &w, 0, nullptr);
+    writeImageDescriptor(device, set, binding, {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL},
+                         VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
 }
 
 namespace {
