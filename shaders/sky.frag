@@ -3,9 +3,13 @@
 #include "common.glsl"
 #include "lighting.glsl"
 
+// A compile-time choice: llvmpipe runs both sides of a branch even when it is uniform.
+layout(constant_id = 0) const bool kShadowMapView = false;
+
 layout(location = 0) in vec3 inDirection;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    outColor = vec4(frame.debug.x == PENUMBRA_DEBUG_SHADOW_MAP ? shadowMapDebug(gl_FragCoord.xy) : skyRadiance(normalize(inDirection)), 1.0);
+    if (kShadowMapView) outColor = vec4(shadowMapDebug(gl_FragCoord.xy), 1.0);
+    else outColor = vec4(skyRadiance(inDirection), 1.0);
 }

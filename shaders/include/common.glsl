@@ -9,23 +9,28 @@ layout(set = 0, binding = 2) uniform samplerCube skyCube;
 layout(set = 0, binding = 5) uniform sampler2D shadowMapDepth;
 
 
-// Radiance seen along a world direction: the gradient cubemap, a glow around the sun and its disc.
+// Radiance seen along a world direction: the gradient cubemap, a dusk band along the horizon on
+// the sun's side, a glow around the sun and its disc. Terms that depend on the sun alone are
+// computed once a frame on the CPU (FrameUniformsBuilder), not per pixel.
 vec3 skyRadiance(vec3 dir) {
-    vec3 sunDir = frame.sunDirection.xyz;
-    vec3 sunRadiance = frame.sunColor.rgb * frame.sunDirection.w;
     vec3 d = normalize(dir);
-    vec3 base = texture(skyCube, d).rgb * frame.skyHorizon.rgb;
-    // Dusk: the sky darkens as the sun sinks, and a band of the sun's colour rises along the
-    // horizon on its side. Both vanish once the sun is higher than ~17 degrees.
-    float low = 1.0 - smoothstep(0.0, 0.3, sunDir.y);
-    base *= mix(0.1, 1.0, smoothstep(-0.1, 0.45, sunDir.y));
-    float towardSun = 0.5 + 0.5 * dot(normalize(d.xz + vec2(1e-5)), normalize(sunDir.xz + vec2(1e-5)));
-    base += low * sunRadiance * 0.5 * pow(1.0 - abs(d.y), 6.0) * towardSun * towardSun;
-    float c = dot(d, sunDir);
-    float glow = frame.skyParams.z * pow(max(c, 0.0), frame.skyParams.w);
-    float disc = smoothstep(frame.skyParams.x - 0.00002, frame.skyParams.x + 0.00002, c);
-    // The sun sets: everything the sun adds fades as it crosses the horizon.
-    float aboveHorizon = smoothstep(-0.05, 0.02, sunDir.y);
-    return base + aboveHorizon * sunRadiance * (glow * 0.05 + disc * frame.skyParams.y);
+    vec3 sunRadiance = frame.sunColor.rgb * frame.sunDirection.w;
+    // The cubemap has one level: no derivatives needed for an LOD.
+    vec3 sky = textureLod(skyCube, d, 0.0).rgb * frame.skyHorizon.rgb;
+    float dusk = frame.skyHorizon.w;
+    if (dusk > 0.0) {
+        float towardSun = 0.5 + 0.5 * dot(normalize(d.xz + vec2(1e-5)), frame.skySun.xy);
+        float h = 1.0 - abs(d.y);
+        float h2 = h * h;
+        sky += dusk * sunRadiance * (0.5 * h2 * h2 * h2) * (towardSun * towardSun);
+    }
+    float sunVisible = frame.skySun.z;
+    if (sunVisible > 0.0) {
+        float c = dot(d, frame.sunDirection.xyz);
+        float glow = c > 0.0 ? frame.skyParams.z * pow(c, frame.skyParams.w) : 0.0;
+        float disc = smoothstep(frame.skyParams.x - 0.00002, frame.skyParams.x + 0.00002, c);
+        sky += sunVisible * sunRadiance * (glow * 0.05 + disc * frame.skyParams.y);
+    }
+    return sky;
 }
 #endif

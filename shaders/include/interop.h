@@ -57,7 +57,8 @@ struct FrameUniforms {
     vec4 shadowParams;    // x = enabled, y = PCF radius (both also compiled in as constants), z = 1/resolution, w = normal offset (world)
     vec4 shadowBias;      // x = constant bias, y = slope-scaled bias (both light-space depth), z = max slope factor
     vec4 skyParams;       // x = cos(sun disc angular radius), y = disc radiance scale, z = glow strength, w = glow exponent
-    vec4 skyHorizon;      // rgb horizon colour scale, w unused
+    vec4 skyHorizon;      // rgb horizon colour scale times the dusk darkening, w = dusk band strength (0 when the sun is high)
+    vec4 skySun;          // xy = unit xz direction of the sun, z = sun visibility over the horizon (0..1), w unused
     ivec4 debug;          // x = debug view, y/z = target width/height in pixels
     mat4 invProj;
     ivec4 lightInfo;      // x = point/spot light count, y/z = light grid cells in x/y, w = list capacity per cell
@@ -98,7 +99,7 @@ struct PostPush {
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
-static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 8 * 16 + 5 * 16);
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 5 * 16);
 static_assert(sizeof(penumbra::gpu::GpuLight) == 64);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);

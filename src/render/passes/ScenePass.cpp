@@ -24,7 +24,10 @@ ScenePass::ScenePass(PipelineCache& pipelines, FrameResources& frame) : mPipelin
                     .depthFormat = SceneTargets::kDepthFormat,
                     .layout = frame.sceneLayout(),
                     .name = "pipeline.sky"};
-    mSkyPipeline = pipelines.acquireBuiltIn(sky);
+    mSkyPipeline[0] = pipelines.acquireBuiltIn(sky);
+    sky.specialization = {1u};
+    sky.name = "pipeline.sky.shadowMapView";
+    mSkyPipeline[1] = pipelines.acquireBuiltIn(sky);
 }
 
 void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings,
@@ -47,10 +50,15 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
         transitionImage(cmd, targets.depth(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                         kDepthStages | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0, kDepthStages, kDepthAccess);
     const VkExtent2D extent = targets.extent();
+    // The sky covers every pixel that opaque geometry leaves at the far plane, so with the sky on
+    // nothing of the old contents shows and the clear (a full-target write) is skipped.
+    const VkAttachmentLoadOp colorLoadOp = input.colorWritten ? VK_ATTACHMENT_LOAD_OP_LOAD
+                                           : settings.sky.enabled ? VK_ATTACHMENT_LOAD_OP_DONT_CARE
+                                                                  : VK_ATTACHMENT_LOAD_OP_CLEAR;
     VkRenderingAttachmentInfo color{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = targets.hdr().view,
                                     .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                    .loadOp = input.colorWritten ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                    .loadOp = colorLoadOp,
                                     .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
                                     .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 1.0f}}}};
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
@@ -81,7 +89,8 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
         else if (!input.skipDeferrable) drawer.draw(d, input.opaque);
     }
     if (settings.sky.enabled) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mSkyPipeline));
+        const bool shadowMapView = settings.debugView == int(DebugView::ShadowMap);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mSkyPipeline[shadowMapView ? 1 : 0]));
         drawer.invalidate();
         vkCmdDraw(cmd, 3, 1, 0, 0);
         drawCalls++;

@@ -32,7 +32,7 @@ public:
 private:
     PipelineCache& mPipelines;
     FrameResources& mFrame;
-    uint32_t mSkyPipeline = 0;
+    uint32_t mSkyPipeline[2] = {}; // [1]: the shadow-map debug view
 };
 
 } // namespace penumbra

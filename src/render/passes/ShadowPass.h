@@ -15,7 +15,7 @@ class VulkanDevice;
 // constant + slope-scaled depth bias. The map is sampled with a comparison sampler (PCF).
 class ShadowPass {
 public:
-    static constexpr VkFormat kFormat = VK_FORMAT_D32_SFLOAT;
+    static constexpr VkFormat kFormat = VK_FORMAT_D16_UNORM;
 
     ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCache& pipelines, FrameResources& frame,
                uint32_t resolution);
