@@ -3,25 +3,23 @@
 #include "common.glsl"
 #include "gbuffer.glsl"
 
-// constant_id 0..2, 4 are the scene pass's (unused here); 3 is the material's texture flag.
-layout(constant_id = 3) const bool kTextured = false;
-
-layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
+// constant_id 0..2, 4, 5 are the scene pass's (unused here); 3 is the material's maps.
 layout(push_constant) uniform Push { DrawPush draw; };
+#include "material.glsl"
 
 layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
+layout(location = 3) in vec4 inTangent;
 layout(location = 0) out vec4 outAlbedo;
 layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec4 outPosition;
 
+// Only materials whose emission is albedo * scale are deferred (ResourceManager::createMaterial),
+// so the scale alone is stored.
 void main() {
-    vec3 albedo = draw.baseColor.rgb;
-    if (kTextured) albedo *= texture(albedoTexture, inUv).rgb;
-    vec3 n = normalize(inNormal);
-    if (!gl_FrontFacing) n = -n;
-    outAlbedo = vec4(albedo, draw.material.x);
-    outNormal = vec4(octEncode(n), draw.material.y, draw.material.w);
+    Surface surface = materialSurface(inNormal, inTangent, inUv);
+    outAlbedo = vec4(surface.albedo, surface.specularStrength);
+    outNormal = vec4(octEncode(surface.normal), surface.shininess, draw.material.w);
     outPosition = vec4(inWorldPos, 1.0);
 }

@@ -4,17 +4,17 @@
 #include "lighting.glsl"
 #include "lights.glsl"
 
+layout(push_constant) uniform Push { DrawPush draw; };
+#include "material.glsl"
+
 layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
-layout(constant_id = 3) const bool kTextured = false;
 layout(constant_id = 4) const int kLightMode = PENUMBRA_LIGHTS_NONE;
 layout(constant_id = 5) const bool kCountLights = false;
-
-layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
-layout(push_constant) uniform Push { DrawPush draw; };
 
 layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
+layout(location = 3) in vec4 inTangent;
 layout(location = 0) out vec4 outColor;
 
 // Point and spot lights from the list of this fragment's tile or cluster; every light when there
@@ -40,21 +40,16 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
 }
 
 void main() {
-    vec3 albedo = draw.baseColor.rgb;
-    float opacity = draw.baseColor.a;
-    if (kTextured) {
-        vec4 texel = texture(albedoTexture, inUv);
-        albedo *= texel.rgb;
-        opacity *= texel.a;
-    }
-    vec3 n = normalize(inNormal);
-    if (!gl_FrontFacing) n = -n;
+    Surface surface = materialSurface(inNormal, inTangent, inUv);
+    alphaTest(surface.opacity);
+    vec3 albedo = surface.albedo;
+    vec3 n = surface.normal;
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPos);
     float shadow = shadowFactor(inWorldPos, n);
-    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, draw.material.x, draw.material.y, shadow);
+    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, surface.specularStrength, surface.shininess, shadow);
     uint evaluated;
-    color += localLighting(inWorldPos, n, v, albedo, draw.material.x, draw.material.y, evaluated);
-    color += albedo * draw.material.w;
+    color += localLighting(inWorldPos, n, v, albedo, surface.specularStrength, surface.shininess, evaluated);
+    color += surface.emission;
     if (kCountLights) atomicAdd(counters.evaluated[uint(gl_FragCoord.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 
     const int view = kDebugView;
@@ -76,5 +71,5 @@ void main() {
         color = vec3(ls.xy * 0.5 + 0.5, ls.z);
     }
     // Alpha matters only to blended materials (BlendMode::Alpha); opaque ones ignore it.
-    outColor = vec4(color, opacity);
+    outColor = vec4(color, surface.opacity);
 }

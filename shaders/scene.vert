@@ -12,11 +12,15 @@ layout(push_constant) uniform Push { DrawPush draw; };
 layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
+layout(location = 3) out vec4 outTangent; // xyz world tangent, w handedness (read only with a normal map)
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
+    mat3 linear = mat3(draw.model);
     outWorldPos = world.xyz;
-    outNormal = transpose(inverse(mat3(draw.model))) * inNormal;
+    outNormal = transpose(inverse(linear)) * inNormal;
     outUv = inUv;
+    // A mirroring transform turns the bitangent cross(n, t) around: flip the handedness with it.
+    outTangent = vec4(linear * inTangent.xyz, determinant(linear) < 0.0 ? -inTangent.w : inTangent.w);
     gl_Position = frame.viewProj * world;
 }

@@ -8,6 +8,7 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/WaterTests.cpp
   render/StabilityTests.cpp
   render/DemoSceneTests.cpp
+  render/MaterialMapTests.cpp
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES

@@ -25,6 +25,13 @@ using mat4 = glm::mat4;
 #define PENUMBRA_DEBUG_LIGHT_COUNT 7
 
 // How scene fragments find the point and spot lights (specialization constant 4).
+// A material's maps, compiled into its pipelines (specialization constant 3 of the scene shaders).
+#define PENUMBRA_MAP_ALBEDO 1
+#define PENUMBRA_MAP_NORMAL 2
+#define PENUMBRA_MAP_METAL_ROUGHNESS 4
+#define PENUMBRA_MAP_EMISSIVE 8
+#define PENUMBRA_MAP_ALPHA_MASK 16
+
 #define PENUMBRA_LIGHTS_NONE 0      // sun only
 #define PENUMBRA_LIGHTS_ALL 1       // every light (forward)
 #define PENUMBRA_LIGHTS_TILES 2     // the per-tile lists of the Forward+ cull pass
@@ -89,7 +96,9 @@ struct WaterUniforms {
 struct DrawPush {
     mat4 model;
     vec4 baseColor;       // rgb albedo (linear), a = opacity
-    vec4 material;        // x = specular strength, y = shininess, z = 1 if the albedo texture is used, w = emissive scale
+    vec4 material;        // x = specular strength, y = shininess, z = alpha cutoff (masked materials), w = emissive scale
+    vec4 maps;            // x = normal map scale, y = metallic factor, z = roughness factor (with a metal-roughness map)
+    vec4 emissiveColor;   // rgb emitted radiance, times the emissive texture when there is one
 };
 
 struct PostPush {
@@ -101,7 +110,7 @@ struct PostPush {
 } // namespace penumbra::gpu
 static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 5 * 16);
 static_assert(sizeof(penumbra::gpu::GpuLight) == 64);
-static_assert(sizeof(penumbra::gpu::DrawPush) == 96);
+static_assert(sizeof(penumbra::gpu::DrawPush) == 128); // the smallest maxPushConstantsSize Vulkan allows
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);
 static_assert(PENUMBRA_MAX_WAVES == penumbra::kMaxGerstnerWaves);
 static_assert(sizeof(penumbra::gpu::PostPush) == 32);

@@ -201,7 +201,7 @@ void EditorInspector::materialFields(EditorCommands& commands, Entity e) {
         ImGui::SliderFloat("shininess", &m.shininess, 1.0f, 4096.0f, "%.1f", kClamp | ImGuiSliderFlags_Logarithmic);
     changed |= ImGui::DragFloat("emissive", &m.emissive, 0.01f, 0.0f, 1.0e4f, "%.3f", kClamp);
     static const char* const culls[] = {"back", "none", "front"};
-    static const char* const blends[] = {"opaque", "alpha"};
+    static const char* const blends[] = {"opaque", "alpha", "mask"};
     int cull = int(m.cull), blend = int(m.blend);
     if (enumCombo("cull", &cull, culls)) {
         m.cull = MaterialCull(cull);
@@ -211,6 +211,8 @@ void EditorInspector::materialFields(EditorCommands& commands, Entity e) {
         m.blend = MaterialBlend(blend);
         changed = true;
     }
+    if (m.blend == MaterialBlend::Mask)
+        changed |= ImGui::SliderFloat("alpha cutoff", &m.alphaCutoff, 0.0f, 1.0f, "%.3f", kClamp);
     ImGui::TextDisabled("albedo texture: %s", m.albedoTexture.empty() ? "none" : m.albedoTexture.c_str());
     if (changed) (void)commands.setMaterial(e, m);
     if (const size_t users = commands.materialUsers(e); users > 1) {

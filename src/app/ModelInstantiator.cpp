@@ -18,17 +18,6 @@ constexpr float kFramingYawDeg = 35.0f;
 constexpr float kFramingPitchDeg = -25.0f;
 constexpr float kMaxEmissive = 16.0f;
 
-float luminance(glm::vec3 c) { return glm::dot(c, glm::vec3(0.2126f, 0.7152f, 0.0722f)); }
-
-std::string joinCounts(const std::vector<std::pair<const char*, size_t>>& counts) {
-    std::string text;
-    for (const auto& [what, n] : counts) {
-        if (n == 0) continue;
-        text += (text.empty() ? "" : ", ") + std::string(what) + " (" + std::to_string(n) + " material(s))";
-    }
-    return text;
-}
-
 // Triangles wound the other way: a mirroring world transform turns them back to counter-clockwise.
 MeshData reversedWinding(const MeshData& mesh) {
     MeshData copy = mesh;
@@ -94,9 +83,15 @@ private:
         const ModelMaterial& m = index >= 0 ? mModel.materials[size_t(index)] : mDefaultModelMaterial;
         MaterialDesc desc = blinnPhongMaterial(m);
         if (desc.name.empty()) desc.name = index >= 0 ? "model.material." + std::to_string(index) : "model.default";
-        auto albedo = texture(m.baseColorTexture);
-        if (!albedo) return albedo.error();
-        desc.albedoTexture = *albedo;
+        const std::pair<int, TextureHandle*> maps[] = {{m.baseColorTexture, &desc.albedoTexture},
+                                                        {m.normalTexture, &desc.normalTexture},
+                                                        {m.metallicRoughnessTexture, &desc.metalRoughnessTexture},
+                                                        {m.emissiveTexture, &desc.emissiveTexture}};
+        for (const auto& [textureIndex, target] : maps) {
+            auto t = texture(textureIndex);
+            if (!t) return t.error();
+            *target = *t;
+        }
         auto handle = mRender.createMaterial(desc);
         if (!handle) return error(handle.error().message);
         mOut.materials.push_back(*handle);
@@ -204,48 +199,29 @@ private:
     std::vector<NodeState> mNodes;
 };
 
-void logIgnoredFeatures(const Model& model, const std::string& path, Log& log) {
-    size_t normal = 0, metallicRoughness = 0, emissive = 0, mask = 0;
-    for (const ModelMaterial& m : model.materials) {
-        normal += m.normalTexture >= 0;
-        metallicRoughness += m.metallicRoughnessTexture >= 0;
-        emissive += m.emissiveTexture >= 0;
-        mask += m.alphaMode == AlphaMode::Mask;
-    }
-    const std::string ignored = joinCounts({{"normal maps", normal},
-                                            {"metallic-roughness textures", metallicRoughness},
-                                            {"emissive textures", emissive},
-                                            {"alpha mask (drawn opaque)", mask}});
-    if (!ignored.empty())
-        log.info("scene", "model '" + path + "': not used until physically based shading exists: " + ignored);
-}
-
 } // namespace
 
-// Metallic-roughness mapped onto Blinn-Phong: rougher means a wider, weaker highlight (2/a^2 - 2
-// with a = r^2 is the Blinn-Phong exponent usually equated with a Beckmann lobe of roughness r),
-// and metals reflect more than dielectrics' 4 %. The scalar emissive multiplies the albedo in
-// scene.frag, so emissiveFactor's colour is lost and only its luminance relative to the
-// factor's albedo is kept; the base colour texture then scales it too, and an emissive surface
-// with a black base colour stays dark.
+// glTF's metallic-roughness factors mapped onto Blinn-Phong (blinnPhongFromMetalRoughness; with
+// a metal-roughness texture scene.frag does the same per pixel), emissiveFactor as the emitted
+// colour. Textures are attached by the caller.
 MaterialDesc blinnPhongMaterial(const ModelMaterial& material) {
     MaterialDesc desc;
     desc.name = material.name;
     desc.baseColor = material.baseColorFactor;
-    const float roughness = std::clamp(material.roughnessFactor, 0.0f, 1.0f);
-    const float metallic = std::clamp(material.metallicFactor, 0.0f, 1.0f);
-    const float r = std::max(roughness, 0.05f);
-    desc.shininess = std::clamp(2.0f / (r * r * r * r) - 2.0f, 2.0f, 2048.0f);
-    desc.specularStrength = glm::mix(0.04f, 1.0f, metallic) * (1.0f - roughness * 0.5f);
-    const float emitted = luminance(material.emissiveFactor);
-    desc.emissive = emitted > 0.0f
-                        ? std::min(emitted / std::max(luminance(glm::vec3(material.baseColorFactor)), 1e-3f),
-                                   kMaxEmissive)
-                        : 0.0f;
-    // Mask is drawn opaque for now: scene.frag has no alpha test yet.
+    desc.metallicFactor = std::clamp(material.metallicFactor, 0.0f, 1.0f);
+    desc.roughnessFactor = std::clamp(material.roughnessFactor, 0.0f, 1.0f);
+    const BlinnPhongTerms terms = blinnPhongFromMetalRoughness(desc.metallicFactor, desc.roughnessFactor);
+    desc.shininess = terms.shininess;
+    desc.specularStrength = terms.specularStrength;
+    desc.emissiveColor = glm::clamp(material.emissiveFactor, glm::vec3(0.0f), glm::vec3(kMaxEmissive));
+    desc.normalScale = material.normalScale;
     // Blend keeps depth writes: scene.frag writes alpha 1 and the sky is drawn after the draws,
     // so a blended surface without depth would be painted over wherever the sky is behind it.
     if (material.alphaMode == AlphaMode::Blend) desc.blend = BlendMode::Alpha;
+    if (material.alphaMode == AlphaMode::Mask) {
+        desc.blend = BlendMode::Mask;
+        desc.alphaCutoff = material.alphaCutoff;
+    }
     if (material.doubleSided) desc.cull = CullMode::None;
     return desc;
 }
@@ -255,7 +231,6 @@ Result<LoadedScene> instantiateModel(const std::string& path, HierarchyContext& 
     auto model = loadGltf(path);
     if (!model) return model.error();
     for (const std::string& w : model->warnings) log.warn("scene", w);
-    logIgnoredFeatures(*model, path, log);
     LoadedScene out;
     ModelBuild build(*model, path, scene, render, out);
     if (Status s = build.run(); !s) {

@@ -12,8 +12,8 @@ namespace penumbra {
 
 class RenderContext;
 
-// Today's Blinn-Phong parameters for a glTF metallic-roughness material, without its texture
-// (albedoTexture stays null). An approximation until physically based shading exists.
+// Today's Blinn-Phong parameters for a glTF metallic-roughness material, without its textures
+// (the caller attaches them). An approximation until physically based shading exists.
 MaterialDesc blinnPhongMaterial(const ModelMaterial& material);
 
 // Loads the glTF model at `path` (loadGltf) and builds it as a scene: one entity per node with

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/FrameResources.h"
 
+#include "render/ResourceManager.h"
 #include "render/vulkan/Pipelines.h"
 #include "render/vulkan/VulkanDevice.h"
 
@@ -65,8 +66,7 @@ glm::vec3 skyGradient(glm::vec3 d) {
 
 FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : mDevice(device), mResources(resources) {
     mFrameLayout = createSetLayout(device, kFrameBindings, "penumbra.layout.frame");
-    mMaterialLayout = createSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
-                                      "penumbra.layout.material");
+    mMaterialLayout = createSetLayout(device, materialBindings(), "penumbra.layout.material");
     mPostLayout = createSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
                                   "penumbra.layout.post");
     mSceneLayout = createPipelineLayout(device, {mFrameLayout, mMaterialLayout}, {sizeof(gpu::DrawPush), kGraphics},

@@ -17,6 +17,7 @@ uint64_t shadowMapKey(const SceneView& view, const glm::mat4& lightViewProj, uin
     for (const DrawItem& d : view.draws) {
         if (!d.castShadows) continue;
         mix(&d.mesh.bits, sizeof(d.mesh.bits));
+        mix(&d.material.bits, sizeof(d.material.bits)); // a masked material cuts its shadow
         mix(&d.world, sizeof(d.world));
     }
     return h ? h : 1;

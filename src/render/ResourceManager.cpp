@@ -6,15 +6,16 @@
 #include "render/vulkan/Pipelines.h"
 #include "render/vulkan/VulkanDevice.h"
 
+#include "interop.h"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
 namespace penumbra {
 namespace {
 
-const std::vector<BindingDesc> kMaterialBindings{
-    {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
 
 VkCullModeFlags toVk(CullMode c) {
     switch (c) {
@@ -26,7 +27,7 @@ VkCullModeFlags toVk(CullMode c) {
 }
 
 PipelineKey specialized(PipelineKey key, const SceneConstants& c, const MaterialDesc& d) {
-    key.specialization = {c.debugView, c.pcfRadius, c.shadows, d.albedoTexture ? 1u : 0u, c.lightMode, c.countLights};
+    key.specialization = {c.debugView, c.pcfRadius, c.shadows, materialMaps(d), c.lightMode, c.countLights};
     if (c.pass == MaterialPass::DepthOnly) {
         key.fragmentShader.clear();
         key.colorFormats.clear();
@@ -48,6 +49,26 @@ PipelineKey specialized(PipelineKey key, const SceneConstants& c, const Material
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 } // namespace
+
+std::vector<BindingDesc> materialBindings() {
+    std::vector<BindingDesc> bindings;
+    for (uint32_t i = 0; i < kMaterialTextureSlots; ++i)
+        bindings.push_back({i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    return bindings;
+}
+
+std::array<TextureHandle, kMaterialTextureSlots> materialTextures(const MaterialDesc& d) {
+    return {d.albedoTexture, d.normalTexture, d.metalRoughnessTexture, d.emissiveTexture};
+}
+
+uint32_t materialMaps(const MaterialDesc& d) {
+    uint32_t maps = 0;
+    const auto textures = materialTextures(d);
+    for (uint32_t i = 0; i < kMaterialTextureSlots; ++i)
+        if (textures[i]) maps |= 1u << i; // PENUMBRA_MAP_ALBEDO, _NORMAL, _METAL_ROUGHNESS, _EMISSIVE
+    if (d.blend == BlendMode::Mask) maps |= PENUMBRA_MAP_ALPHA_MASK;
+    return maps;
+}
 
 ResourceManager::ResourceManager(VulkanDevice& device, GpuResources& resources, FrameLoop& frames,
                                  PipelineCache& pipelines, VkDescriptorSetLayout materialLayout,
@@ -244,10 +265,14 @@ void ResourceManager::destroy(TextureHandle h) {
 }
 
 Result<MaterialHandle> ResourceManager::createMaterial(const MaterialDesc& desc) {
-    const GpuTexture* albedo = nullptr;
-    if (desc.albedoTexture) {
-        albedo = mTextures.get(desc.albedoTexture);
-        if (!albedo) return Error{"material '" + desc.name + "': its albedo texture handle is stale or invalid"};
+    static constexpr const char* kSlotNames[kMaterialTextureSlots] = {"albedo", "normal", "metal-roughness", "emissive"};
+    const auto handles = materialTextures(desc);
+    std::array<const GpuTexture*, kMaterialTextureSlots> textures{};
+    for (uint32_t i = 0; i < kMaterialTextureSlots; ++i) {
+        if (!handles[i]) continue;
+        textures[i] = mTextures.get(handles[i]);
+        if (!textures[i])
+            return Error{"material '" + desc.name + "': its " + kSlotNames[i] + " texture handle is stale or invalid"};
     }
     PipelineKey key{.vertexShader = desc.vertexShader,
                     .fragmentShader = desc.fragmentShader,
@@ -264,16 +289,26 @@ Result<MaterialHandle> ResourceManager::createMaterial(const MaterialDesc& desc)
     GpuMaterial m;
     m.desc = desc;
     m.key = key;
-    m.deferrable = desc.fragmentShader == "scene.frag" && desc.blend == BlendMode::Opaque;
+    // The G-buffer holds emission as a scale of the albedo, and neither blending nor cut-outs:
+    // everything else is shaded forward after the deferred lighting.
+    m.deferrable = desc.fragmentShader == "scene.frag" && desc.blend == BlendMode::Opaque &&
+                   desc.emissiveColor == glm::vec3(0.0f);
     // Build the default variant now, so a shader error is reported when the material is created.
     const SceneConstants defaults;
     auto pipeline = mPipelines.acquire(specialized(key, defaults, desc));
     if (!pipeline) return Error{"material '" + desc.name + "': " + pipeline.error().message};
     m.variants.push_back({defaults, *pipeline});
-    m.pool = createDescriptorPool(mDevice, kMaterialBindings, 1, "material." + desc.name + ".pool");
+    m.pool = createDescriptorPool(mDevice, materialBindings(), 1, "material." + desc.name + ".pool");
     m.set = allocateSet(mDevice, m.pool, mMaterialLayout, "material." + desc.name + ".set");
-    writeImage(mDevice, m.set, 0, albedo ? albedo->image.view : mWhite.view, mSampler);
+    for (uint32_t i = 0; i < kMaterialTextureSlots; ++i)
+        writeImage(mDevice, m.set, i, textures[i] ? textures[i]->image.view : mWhite.view, mSampler);
     return mMaterials.create(std::move(m));
+}
+
+bool ResourceManager::texturesAlive(const MaterialDesc& desc) const {
+    for (TextureHandle t : materialTextures(desc))
+        if (t && !mTextures.get(t)) return false;
+    return true;
 }
 
 Result<uint32_t> ResourceManager::pipelineFor(MaterialHandle h, const SceneConstants& constants) {

@@ -61,6 +61,12 @@ struct SceneConstants {
     bool operator==(const SceneConstants&) const = default;
 };
 
+// Set 1 of the scene shaders: a material's textures (material.glsl), white where it has none.
+inline constexpr uint32_t kMaterialTextureSlots = 4;
+std::vector<BindingDesc> materialBindings();
+// The PENUMBRA_MAP_* bits of a material (its specialization constant 3).
+uint32_t materialMaps(const MaterialDesc& d);
+
 struct GpuMaterial {
     MaterialDesc desc;
     PipelineKey key; // without specialization
@@ -99,6 +105,8 @@ public:
     Result<MaterialHandle> createMaterial(const MaterialDesc& desc);
     void destroy(MaterialHandle h);
     const GpuMaterial* material(MaterialHandle h) const { return mMaterials.get(h); }
+    // False when a texture the material samples was destroyed since: drawing it would read a dead image.
+    bool texturesAlive(const MaterialDesc& desc) const;
     // The material's pipeline for these constants, built on first use (a failure keeps drawing
     // nothing for it and is logged once).
     Result<uint32_t> pipelineFor(MaterialHandle h, const SceneConstants& constants);

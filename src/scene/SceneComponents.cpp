@@ -23,7 +23,10 @@ MaterialDesc gpuMaterialDesc(const MaterialDescription& m, TextureHandle albedo)
     desc.shininess = m.shininess;
     desc.emissive = m.emissive;
     desc.cull = toCullMode(m.cull);
-    desc.blend = m.blend == MaterialBlend::Alpha ? BlendMode::Alpha : BlendMode::Opaque;
+    desc.blend = m.blend == MaterialBlend::Alpha  ? BlendMode::Alpha
+                 : m.blend == MaterialBlend::Mask ? BlendMode::Mask
+                                                  : BlendMode::Opaque;
+    desc.alphaCutoff = m.alphaCutoff;
     // Blended surfaces keep writing depth: the sky is drawn after the scene's draws and would
     // otherwise paint over them (draws are not sorted back to front yet).
     desc.depthWrite = true;

@@ -9,7 +9,7 @@ namespace penumbra {
 inline constexpr std::string_view kSceneFormatName = "penumbra-scene";
 inline constexpr std::array<std::string_view, 5> kPrimitiveKindNames{"cube", "sphere", "plane", "quad", "heightmap"};
 inline constexpr std::array<std::string_view, 3> kCullNames{"back", "none", "front"};
-inline constexpr std::array<std::string_view, 2> kBlendNames{"opaque", "alpha"};
+inline constexpr std::array<std::string_view, 3> kBlendNames{"opaque", "alpha", "mask"};
 inline constexpr std::array<std::string_view, 2> kHeightFunctionNames{"flat", "waves"};
 
 } // namespace penumbra

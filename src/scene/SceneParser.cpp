@@ -91,6 +91,7 @@ Result<MaterialDescription> parseMaterial(const Json& value, const std::string& 
     PENUMBRA_SCENE_CHECK(m.readChoice("blend", kBlendNames, blend));
     out.cull = static_cast<MaterialCull>(cull);
     out.blend = static_cast<MaterialBlend>(blend);
+    PENUMBRA_SCENE_CHECK(m.readFloat("alphaCutoff", out.alphaCutoff, NumberRange::between(0.0, 1.0)));
     m.finish();
     return out;
 }

@@ -106,6 +106,7 @@ Json materialJson(const MaterialDescription& m) {
     if (!m.albedoTexture.empty()) out["albedoTexture"] = m.albedoTexture;
     out["cull"] = std::string(kCullNames[size_t(m.cull)]);
     out["blend"] = std::string(kBlendNames[size_t(m.blend)]);
+    if (m.blend == MaterialBlend::Mask) out["alphaCutoff"] = m.alphaCutoff;
     return out;
 }
 

@@ -233,11 +233,14 @@ TEST(ModelMaterial, MetallicRoughnessMapsOntoBlinnPhong) {
                                                                   .alphaMode = AlphaMode::Blend,
                                                                   .doubleSided = true});
     EXPECT_EQ(special.baseColor, glm::vec4(0.5f, 0.5f, 0.5f, 0.25f));
-    EXPECT_FLOAT_EQ(special.emissive, 2.0f);
+    EXPECT_EQ(special.emissiveColor, glm::vec3(1.0f));
+    EXPECT_EQ(special.emissive, 0.0f);
     EXPECT_EQ(special.blend, BlendMode::Alpha);
     EXPECT_TRUE(special.depthWrite) << "else the sky, drawn later, paints over it";
     EXPECT_EQ(special.cull, CullMode::None);
-    EXPECT_EQ(blinnPhongMaterial(ModelMaterial{.alphaMode = AlphaMode::Mask}).blend, BlendMode::Opaque);
+    const MaterialDesc masked = blinnPhongMaterial(ModelMaterial{.alphaMode = AlphaMode::Mask, .alphaCutoff = 0.3f});
+    EXPECT_EQ(masked.blend, BlendMode::Mask);
+    EXPECT_FLOAT_EQ(masked.alphaCutoff, 0.3f);
 }
 
 TEST_F(ModelScene, MalformedModelsFailOrWarnAndLeaveTheCurrentSceneIntact) {

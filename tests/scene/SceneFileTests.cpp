@@ -50,7 +50,8 @@ SceneDescription richScene() {
                               .cull = MaterialCull::None,
                               .blend = MaterialBlend::Alpha};
     MaterialDescription front{.name = "front", .cull = MaterialCull::Front};
-    d.materials = {plain, fancy, front};
+    MaterialDescription leaves{.name = "leaves", .blend = MaterialBlend::Mask, .alphaCutoff = 0.3f};
+    d.materials = {plain, fancy, front, leaves};
 
     EntityDescription root{.name = "root", .position = {1.0f / 3.0f, 2e-5f, -7.0f}};
     root.rotationDegrees = glm::vec3(10.0f, -45.5f, 180.0f);

@@ -54,7 +54,7 @@ struct PrimitiveDescription {
 };
 
 enum class MaterialCull : uint8_t { Back, None, Front };
-enum class MaterialBlend : uint8_t { Opaque, Alpha };
+enum class MaterialBlend : uint8_t { Opaque, Alpha, Mask };
 
 struct MaterialDescription {
     std::string name = "material";
@@ -66,6 +66,7 @@ struct MaterialDescription {
     std::string albedoTexture; // relative to the scene file's folder (or absolute); empty: none
     MaterialCull cull = MaterialCull::Back;
     MaterialBlend blend = MaterialBlend::Opaque;
+    float alphaCutoff = 0.5f; // MaterialBlend::Mask: opacity below it is cut out
     bool operator==(const MaterialDescription&) const = default;
 };
 

@@ -10,7 +10,8 @@
 namespace penumbra {
 
 enum class CullMode : uint8_t { None, Back, Front };
-enum class BlendMode : uint8_t { Opaque, Alpha };
+// Mask: opaque, with fragments whose opacity is below alphaCutoff cut out (also from shadows).
+enum class BlendMode : uint8_t { Opaque, Alpha, Mask };
 enum class PassKind : uint8_t { Scene };
 // Which vertex attributes the material's vertex shader reads.
 enum class VertexLayout : uint8_t { Full, PositionOnly };
@@ -31,8 +32,29 @@ struct MaterialDesc {
     glm::vec4 baseColor{0.8f, 0.8f, 0.8f, 1.0f}; // linear
     float specularStrength = 0.5f;
     float shininess = 32.0f;
-    float emissive = 0.0f;
-    TextureHandle albedoTexture; // null: base colour only
+    float emissive = 0.0f;       // emitted radiance = albedo * emissive + emissiveColor * emissiveTexture
+    glm::vec3 emissiveColor{0.0f};
+    float alphaCutoff = 0.5f;    // BlendMode::Mask
+    TextureHandle albedoTexture; // null: base colour only (sRGB, alpha = opacity)
+    // Tangent-space normal map (linear RGB, glTF conventions: +Y up, scaled in xy by normalScale).
+    TextureHandle normalTexture;
+    float normalScale = 1.0f;
+    // glTF metallic-roughness texture (linear; G = roughness, B = metalness), multiplied by the
+    // factors below and mapped per pixel onto specularStrength and shininess as
+    // blinnPhongFromMetalRoughness does; without it specularStrength and shininess hold.
+    TextureHandle metalRoughnessTexture;
+    float metallicFactor = 1.0f;
+    float roughnessFactor = 1.0f;
+    TextureHandle emissiveTexture; // sRGB; null: emissiveColor alone
 };
+
+// The Blinn-Phong terms a metallic-roughness surface is drawn with: rougher means a wider, weaker
+// highlight (2/a^2 - 2 with a = r^2 is the Blinn-Phong exponent usually equated with a Beckmann
+// lobe of roughness r), and metals reflect more than dielectrics' 4 %. material.glsl has its twin.
+struct BlinnPhongTerms {
+    float specularStrength;
+    float shininess;
+};
+BlinnPhongTerms blinnPhongFromMetalRoughness(float metallic, float roughness);
 
 } // namespace penumbra

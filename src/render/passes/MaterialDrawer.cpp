@@ -11,8 +11,7 @@ bool MaterialDrawer::draw(const DrawItem& d, const SceneConstants& constants) {
     const GpuMesh* mesh = mResources.mesh(d.mesh);
     const GpuMaterial* material = mResources.material(d.material);
     if (!mesh || !material) return false;
-    // A material whose texture was destroyed would sample a dead image: skip it.
-    if (material->desc.albedoTexture && !mResources.texture(material->desc.albedoTexture)) return false;
+    if (!mResources.texturesAlive(material->desc)) return false;
     auto variant = mResources.pipelineFor(d.material, constants);
     if (!variant) return false;
     VkPipeline pipeline = mPipelines.get(*variant);
@@ -25,7 +24,9 @@ bool MaterialDrawer::draw(const DrawItem& d, const SceneConstants& constants) {
     gpu::DrawPush push{};
     push.model = d.world;
     push.baseColor = m.baseColor;
-    push.material = {m.specularStrength, m.shininess, m.albedoTexture ? 1.0f : 0.0f, m.emissive};
+    push.material = {m.specularStrength, m.shininess, m.alphaCutoff, m.emissive};
+    push.maps = {m.normalScale, m.metallicFactor, m.roughnessFactor, 0.0f};
+    push.emissiveColor = glm::vec4(m.emissiveColor, 0.0f);
     vkCmdPushConstants(mCmd, mLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(mCmd, 0, 1, &mesh->vertices.buffer, &offset);

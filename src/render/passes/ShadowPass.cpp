@@ -34,6 +34,14 @@ ShadowPass::ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCa
                     .layout = frame.sceneLayout(),
                     .name = "pipeline.shadow"};
     mPipeline = pipelines.acquireBuiltIn(key);
+    key.vertexShader = "shadow_mask.vert";
+    key.fragmentShader = "shadow_mask.frag";
+    key.vertexInput = VertexInput::Full;
+    for (uint32_t textured = 0; textured < 2; ++textured) {
+        key.specialization = {textured};
+        key.name = textured ? "pipeline.shadow.maskTextured" : "pipeline.shadow.mask";
+        mMaskPipelines[textured] = pipelines.acquireBuiltIn(key);
+    }
     createMap(resolution);
 }
 
@@ -105,16 +113,31 @@ void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
     setFullViewport(cmd, extent);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mPipeline));
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mFrame.sceneLayout(), 0, 1, &frameSet, 0, nullptr);
+    const VkPipelineLayout layout = mFrame.sceneLayout();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSet, 0, nullptr);
+    VkPipeline bound = VK_NULL_HANDLE;
     for (const DrawItem& d : view.draws) {
         if (!d.castShadows) continue;
         const GpuMesh* mesh = resources.mesh(d.mesh);
         if (!mesh) continue;
         gpu::DrawPush push{};
         push.model = d.world;
-        vkCmdPushConstants(cmd, mFrame.sceneLayout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(push), &push);
+        // Masked materials cast the shadow of what they leave of the surface.
+        const GpuMaterial* material = resources.material(d.material);
+        const bool masked = material && material->desc.blend == BlendMode::Mask;
+        if (masked && !resources.texturesAlive(material->desc)) continue;
+        const VkPipeline pipeline =
+            mPipelines.get(masked ? mMaskPipelines[material->desc.albedoTexture ? 1 : 0] : mPipeline);
+        if (pipeline != bound) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            bound = pipeline;
+        }
+        if (masked) {
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &material->set, 0, nullptr);
+            push.baseColor = material->desc.baseColor;
+            push.material.z = material->desc.alphaCutoff;
+        }
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &mesh->vertices.buffer, &offset);
         vkCmdBindIndexBuffer(cmd, mesh->indices.buffer, 0, VK_INDEX_TYPE_UINT32);

@@ -49,6 +49,7 @@ private:
     VkSampler mSampler = VK_NULL_HANDLE;
     VkSampler mRawSampler = VK_NULL_HANDLE;
     uint32_t mPipeline = 0;
+    uint32_t mMaskPipelines[2] = {}; // masked casters: [1] with an albedo texture
 };
 
 } // namespace penumbra
