@@ -53,6 +53,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorStats.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorUi.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/ModelInstantiator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/QualityProfile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/RecoveryStore.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/ShutdownSignal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/SceneExtraction.cpp
@@ -86,6 +87,8 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsSceneRig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/RasterComputeExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/QualityExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/SceneReference.cpp
 )
 
 # The only files that include GLFW (and ImGui's GLFW backend).

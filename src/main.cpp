@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
                            .height = options->height,
                            .device = options->device,
                            .quick = options->quick,
-                           .validation = options->validation};
+                           .validation = options->validation,
+                           .scene = options->scene,
+                           .saveProfile = options->saveProfile};
         if (bench.quick) {
             bench.warmupFrames = 2;
             bench.measuredFrames = 5;

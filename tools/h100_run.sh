@@ -19,10 +19,17 @@ for s in 1920x1080 1280x720; do
 done > $R/runs.txt 2>&1
 pack
 for s in 1920x1080 1280x720; do
-  for e in lights raster-compute shadows shadow-bias gerstner tonemap; do
+  for e in lights raster-compute quality shadows shadow-bias gerstner tonemap; do
     t=$(left); [ "$t" -gt 20 ] || break 2
     echo "== $e $s (budget ${t}s)"
-    timeout "$t" $B --bench $e --out $R/$s --size $s
+    if [ $e = quality ]; then
+      for scene in default terrain; do
+        timeout "$t" $B --bench quality --scene $scene --out $R/$s/quality-$scene --size $s --save-profile
+      done
+      cp out/bundle/resources/profiles/quality.json $R/quality-profile.json
+    else
+      timeout "$t" $B --bench $e --out $R/$s --size $s
+    fi
     pack
   done
 done > $R/bench.txt 2>&1

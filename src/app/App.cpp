@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/App.h"
 
+#include "app/QualityProfile.h"
+
 #include "app/SceneExtraction.h"
 #include "app/ShutdownSignal.h"
 
@@ -116,6 +118,7 @@ bool App::switchScene(const std::string& name) {
     for (const auto& [key, value] : mLoaded.settings)
         if (Status s = mRegistry.set(key, value); !s) mLog.warn("scene", s.error().message);
     mCamera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
+    mQualityApplied = false; // the new scene's budget is looked up again on the next frame
     mSceneNames = availableScenes();
     if (mEditor) mEditor->sceneLoaded();
     mLog.info("scene", "loaded scene '" + name + "'");
@@ -145,6 +148,8 @@ App::FrameResult App::frame(uint64_t index, bool last) {
         if (index % 30 == 0) mRender->reloadChangedShaders();
     }
 
+    if (mSettings.qualityAuto && !mQualityApplied) applyQualityAuto();
+    mQualityApplied = mSettings.qualityAuto;
     aimSun(mScene, mLoaded.sun, sunDirection(mSettings.sun), mSettings.sun.color, mSettings.sun.intensity);
     mCamera.update(mWindow.get(), dt, CameraController::Mode(mCameraSettings.mode), mCameraSettings.moveSpeed);
     if (Transform* ct = mScene.get<Transform>(mLoaded.camera)) mCamera.apply(*ct);
@@ -195,6 +200,43 @@ App::FrameResult App::frame(uint64_t index, bool last) {
         mLog.info("app", "wrote " + mOptions.screenshot);
     }
     return drawn ? FrameResult::Drawn : FrameResult::Skipped;
+}
+
+void App::applyQualityAuto() {
+    const std::string scene = "scene '" + mLoaded.name + "': quality.auto: ";
+    if (!mLoaded.quality) {
+        mLog.warn("quality", scene + "the scene states no accuracy budget; settings unchanged");
+        return;
+    }
+    const std::string path = installedQualityProfilePath();
+    auto profiles = loadQualityProfiles(path);
+    if (!profiles) {
+        mLog.warn("quality", scene + profiles.error().message + "; settings unchanged");
+        return;
+    }
+    const SceneQualityProfile* profile = findQualityProfile(*profiles, mRender->deviceName(), mLoaded.name);
+    if (!profile) {
+        mLog.warn("quality", scene + "no profile for " + mRender->deviceName() + " in " + path +
+                                 " (penumbra --bench quality --scene " + mLoaded.name + " --save-profile); settings unchanged");
+        return;
+    }
+    const auto choice = cheapestWithin(*profile, *mLoaded.quality);
+    if (!choice) {
+        mLog.warn("quality", scene + "no measured setting meets the budget; settings unchanged");
+        return;
+    }
+    std::string chosen;
+    for (const auto& [key, value] : choice->settings) {
+        if (Status s = mRegistry.set(key, value); !s) {
+            mLog.warn("quality", scene + s.error().message);
+            continue;
+        }
+        chosen += (chosen.empty() ? "" : " ") + key + "=" + value;
+    }
+    char figures[160];
+    std::snprintf(figures, sizeof figures, " (%.2f ms, misclassification %.3g, PSNR %.1f dB when measured on %ux%u)",
+                  choice->gpuMs, choice->misclassification, choice->psnrDb, profile->width, profile->height);
+    mLog.info("quality", scene + chosen + figures);
 }
 
 Result<size_t> App::saveScene(const std::string& path) {

@@ -42,6 +42,8 @@ private:
     // Recovery autosave of the live scene (on SIGTERM/SIGINT); never over the user's file.
     void writeRecovery(const char* why);
     void offerRecovery();
+    // quality.auto: the cheapest shadow settings of this device's profile that meet the scene's budget.
+    void applyQualityAuto();
     double simulationTime(uint64_t frameIndex) const;
 
     CommandLineOptions mOptions;
@@ -59,6 +61,7 @@ private:
     RecoveryStore mRecovery;
     CameraController mCamera;
     std::vector<std::string> mSceneNames; // availableScenes(), re-read after a switch or save
+    bool mQualityApplied = false;         // quality.auto has chosen this scene's settings
     bool mHeadless = true;
     double mStartSeconds = 0.0;
     double mLastFrameSeconds = 0.0;

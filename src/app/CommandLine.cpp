@@ -32,6 +32,7 @@ enum class Flag {
     Bench,
     Out,
     Quick,
+    SaveProfile,
     Help,
 };
 
@@ -60,6 +61,8 @@ constexpr std::array kFlags = {
     FlagInfo{Flag::Bench, "--bench", "EXPERIMENT", true, "run a speed-against-accuracy sweep (--bench list names them)"},
     FlagInfo{Flag::Out, "--out", "DIR", true, "folder for --bench results: EXPERIMENT.csv and EXPERIMENT.png"},
     FlagInfo{Flag::Quick, "--quick", "", false, "--bench: a small subset of the sweep (seconds, for smoke tests)"},
+    FlagInfo{Flag::SaveProfile, "--save-profile", "", false,
+             "--bench quality: store the measured choices as this device's quality profile for quality.auto"},
     FlagInfo{Flag::Help, "--help", "", false, "print this help and exit (also -h)"},
 };
 
@@ -229,6 +232,7 @@ Status apply(const FlagInfo& info, std::string_view value, CommandLineOptions& o
     case Flag::Bench: options.bench = std::string(value); break;
     case Flag::Out: options.out = std::string(value); break;
     case Flag::Quick: options.quick = true; break;
+    case Flag::SaveProfile: options.saveProfile = true; break;
     case Flag::Help: options.help = true; break;
     }
     return Status::success();
@@ -273,6 +277,8 @@ Result<CommandLineOptions> parseCommandLine(int argc, const char* const* argv) {
 
         if (Status status = apply(*info, value, options); !status) return status.error();
     }
+    if (options.saveProfile && options.bench != "quality")
+        return Error{"--save-profile: only --bench quality writes a quality profile"};
     return options;
 }
 

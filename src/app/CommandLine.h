@@ -24,6 +24,7 @@ inline constexpr uint32_t kMaxFrames = 10'000'000;
 
 struct CommandLineOptions {
     std::string scene = "default"; // built-in name or a .json/.gltf/.glb path
+    bool saveProfile = false;      // --bench quality --save-profile
     bool headless = false;
     uint32_t width = 1280, height = 720;
     bool sizeGiven = false;

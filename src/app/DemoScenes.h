@@ -2,12 +2,13 @@
 #pragma once
 #include "penumbra/core/Gerstner.h"
 #include "penumbra/core/Result.h"
+#include "penumbra/core/SceneDescription.h"
 #include "penumbra/hierarchy/HierarchyContext.h"
 #include "penumbra/render/Material.h"
 #include "penumbra/render/RenderSettings.h"
 
 #include <functional>
-
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct LoadedScene {
     std::vector<TextureHandle> textures;
     // Parameter settings of a built-in scene (key, value), applied after it is built.
     std::vector<std::pair<std::string, std::string>> settings;
+    // The scene file's accuracy budget (quality.auto).
+    std::optional<QualityBudget> quality;
     // Scenes that follow live settings (the `lights` scene's light count): `update` runs every
     // frame before transforms are updated; `release` undoes what it created.
     std::function<void(HierarchyContext&, const RenderSettings&, double time)> update;

@@ -37,6 +37,8 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
               "deferred lighting as a compute dispatch or a fullscreen fragment pass (same shading, same image)");
     r.addInt("lights.count", &s.lights.count, 0, 65536, "animated point and spot lights of the `lights` scene");
     r.addBool("lights.animate", &s.lights.animate, "move the lights of the `lights` scene");
+    r.addBool("quality.auto", &s.qualityAuto,
+              "cheapest shadow settings meeting the scene's accuracy budget, from this device's quality profile");
 
     r.addBool("sky.enabled", &s.sky.enabled, "draw the sky");
     r.addFloat("sky.sunDiscSize", &s.sky.sunDiscDegrees, 0.05f, 10.0f, "angular radius of the sun disc in degrees");

@@ -21,6 +21,7 @@ public:
     RenderContext& render() { return mRender; }
     HierarchyContext& scene() { return mScene; }
     RenderSettings& settings() { return mSettings; }
+    ParameterRegistry& registry() { return mRegistry; }
     const BenchOptions& options() const { return mOptions; }
     uint32_t width() const { return mRender.targetWidth(); }
     uint32_t height() const { return mRender.targetHeight(); }

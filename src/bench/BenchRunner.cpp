@@ -65,7 +65,12 @@ int runOne(Experiment& experiment, const BenchOptions& options, Log& log, Render
         std::fflush(stdout);
         rows.push_back(std::move(row));
     }
+    const Status finished = experiment.finish(context, rows);
     experiment.tearDown(context);
+    if (!finished) {
+        std::fprintf(stderr, "penumbra: --bench %s: %s\n", experiment.name().c_str(), finished.error().message.c_str());
+        return kExitFailure;
+    }
     const std::string base = options.outDir + "/" + experiment.name();
     if (Status s = writeBenchCsv(base + ".csv", render.deviceName(), today(), render.targetWidth(), render.targetHeight(), rows);
         !s) {

@@ -38,6 +38,9 @@ struct BenchOptions {
     bool validation = false;
     int warmupFrames = 5;
     int measuredFrames = 30;
+    std::string scene = "default"; // the scene of scene-level experiments (quality)
+    bool saveProfile = false;      // quality: write the rows into the quality profile
+    std::string profilePath;       // empty: installedQualityProfilePath()
 };
 
 // What a chart plots: x = a timing column, y = a metric.

@@ -24,6 +24,8 @@ public:
     virtual Status run(BenchContext& context, BenchRow& row) = 0;
     // Non-empty: the applied case is not measured on this device, for this reason (no row).
     virtual std::string skipReason(BenchContext&) const { return {}; }
+    // After the last case, with every measured row (the quality experiment stores its profile).
+    virtual Status finish(BenchContext&, const std::vector<BenchRow>&) { return {}; }
     // Releases what setUp() created.
     virtual void tearDown(BenchContext& context) = 0;
     virtual ChartSpec chart() const = 0;

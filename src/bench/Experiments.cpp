@@ -9,6 +9,7 @@ std::unique_ptr<Experiment> makeShadowExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
 std::unique_ptr<Experiment> makeLightsExperiment();
 std::unique_ptr<Experiment> makeRasterComputeExperiment();
+std::unique_ptr<Experiment> makeQualityExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -18,6 +19,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeTonemapExperiment());
     out.push_back(makeLightsExperiment());
     out.push_back(makeRasterComputeExperiment());
+    out.push_back(makeQualityExperiment());
     return out;
 }
 

@@ -63,6 +63,7 @@ SceneDescription describeScene(const LoadedScene& loaded, const HierarchyContext
                                std::vector<std::pair<std::string, std::string>> settings) {
     SceneDescription out;
     out.name = loaded.name;
+    out.quality = loaded.quality;
     out.settings = std::move(settings);
     out.camera = camera;
     const EntityOrder order(loaded, scene);

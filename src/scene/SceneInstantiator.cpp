@@ -39,6 +39,7 @@ public:
         }
         addCameraAndSun(mScene, mOut);
         mOut.name = mDesc.name;
+        mOut.quality = mDesc.quality;
         mOut.focus = mDesc.camera.focus;
         mOut.distance = mDesc.camera.distance;
         mOut.yawDeg = mDesc.camera.yawDeg;

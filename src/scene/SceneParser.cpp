@@ -74,6 +74,21 @@ Status parseCamera(JsonObjectReader& root, CameraDescription& out, JsonDiagnosti
     return {};
 }
 
+Status parseQuality(JsonObjectReader& root, std::optional<QualityBudget>& out, JsonDiagnostics& diag) {
+    const Json* quality = root.take("quality");
+    if (!quality) return {};
+    auto r = JsonObjectReader::open(*quality, root.pointerOf("quality"), diag);
+    if (!r) return r.error();
+    JsonObjectReader& q = *r;
+    QualityBudget budget;
+    PENUMBRA_SCENE_CHECK(q.readFloat("maxShadowMisclassification", budget.maxShadowMisclassification,
+                                     NumberRange::between(0.0, 1.0)));
+    PENUMBRA_SCENE_CHECK(q.readFloat("minPsnrDb", budget.minPsnrDb, NumberRange::between(0.0, 200.0)));
+    q.finish();
+    out = budget;
+    return {};
+}
+
 Result<MaterialDescription> parseMaterial(const Json& value, const std::string& pointer, JsonDiagnostics& diag) {
     auto r = JsonObjectReader::open(value, pointer, diag);
     if (!r) return r.error();
@@ -132,6 +147,7 @@ Result<SceneDescription> readScene(const Json& doc, JsonDiagnostics& diag) {
     PENUMBRA_SCENE_CHECK(root.readString("name", out.name));
     PENUMBRA_SCENE_CHECK(parseSettings(root, out, diag));
     PENUMBRA_SCENE_CHECK(parseCamera(root, out.camera, diag));
+    PENUMBRA_SCENE_CHECK(parseQuality(root, out.quality, diag));
 
     auto materials = arrayMember(root, "materials", kMaxSceneMaterials);
     if (!materials) return materials.error();

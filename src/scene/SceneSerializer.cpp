@@ -186,6 +186,13 @@ std::string serializeScene(const SceneDescription& scene) {
                              {"distance", number(scene.camera.distance)},
                              {"yawDegrees", number(scene.camera.yawDeg)},
                              {"pitchDegrees", number(scene.camera.pitchDeg)}};
+        if (scene.quality) {
+            Json quality = Json::object();
+            if (scene.quality->maxShadowMisclassification >= 0.0f)
+                quality["maxShadowMisclassification"] = number(scene.quality->maxShadowMisclassification);
+            if (scene.quality->minPsnrDb >= 0.0f) quality["minPsnrDb"] = number(scene.quality->minPsnrDb);
+            doc["quality"] = std::move(quality);
+        }
         Json materials = Json::array();
         for (const MaterialDescription& m : scene.materials) materials.push_back(materialJson(m));
         doc["materials"] = std::move(materials);

@@ -96,12 +96,21 @@ struct CameraDescription {
 };
 
 // What a scene file says, before anything is created from it.
+// The accuracy a scene asks for, against the CPU reference renderer (quality.auto picks the
+// cheapest measured settings that meet it). Negative: no bound.
+struct QualityBudget {
+    float maxShadowMisclassification = -1.0f; // fraction of pixels lit/shadowed unlike the reference
+    float minPsnrDb = -1.0f;                  // linear HDR PSNR over the pixels the scene covers
+    bool operator==(const QualityBudget&) const = default;
+};
+
 struct SceneDescription {
     int version = kSceneFormatVersion; // as read; serializeScene always writes kSceneFormatVersion
     std::string name;
     // Parameter key -> value text in ParameterRegistry::set() form, in file order.
     std::vector<std::pair<std::string, std::string>> settings;
     CameraDescription camera;
+    std::optional<QualityBudget> quality;
     std::vector<MaterialDescription> materials;
     std::vector<EntityDescription> entities;
     // Filled by parsing (unknown keys and the like); never written.

@@ -76,6 +76,9 @@ struct RenderSettings {
     WaterSettings water;
     LightingSettings lighting;
     LightsSceneSettings lights;
+    // Pick the cheapest shadow settings that meet the scene's accuracy budget on this device,
+    // from the quality profile (resources/profiles/quality.json, `--bench quality --save-profile`).
+    bool qualityAuto = false;
     int debugView = static_cast<int>(DebugView::None);
     bool vsync = true;
 };

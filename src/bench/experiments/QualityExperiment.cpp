@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+// quality: one scene (--scene, default `default`) under shadow-map resolution x filter, each
+// priced by its GPU frame time and scored against the CPU reference renderer (shadow
+// misclassification, linear HDR PSNR over the pixels the scene covers). With --save-profile the
+// rows become this device's quality profile for the scene, from which quality.auto picks the
+// cheapest setting that meets the scene's budget. The shadow pass is rendered and timed every
+// frame (the price of a moving sun or moving casters; a static scene caches its map).
+#include "app/CameraController.h"
+#include "app/QualityProfile.h"
+#include "app/SceneLoader.h"
+#include "bench/BenchContext.h"
+#include "bench/Experiment.h"
+#include "bench/SceneReference.h"
+#include "penumbra/hierarchy/Components.h"
+#include "reference/ImageMetrics.h"
+#include "reference/ReferenceRenderer.h"
+
+#include <algorithm>
+#include <ctime>
+
+namespace penumbra {
+namespace {
+
+constexpr float kLitThreshold = 0.5f; // a filtered shadow factor at or above it counts as lit
+
+std::vector<uint8_t> litMask(const ImageF& shadowFactor) {
+    std::vector<uint8_t> lit(size_t(shadowFactor.width) * shadowFactor.height);
+    for (size_t i = 0; i < lit.size(); ++i) lit[i] = shadowFactor.rgba[i * 4] >= kLitThreshold ? 1 : 0;
+    return lit;
+}
+
+std::string today() {
+    const std::time_t t = std::time(nullptr);
+    char buf[16];
+    std::strftime(buf, sizeof(buf), "%Y-%m-%d", std::gmtime(&t));
+    return buf;
+}
+
+class QualityExperiment final : public Experiment {
+public:
+    std::string name() const override { return "quality"; }
+    std::string description() const override {
+        return "one scene (--scene): shadow resolution x filter against the reference; --save-profile feeds quality.auto";
+    }
+    std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const override {
+        const std::vector<std::string> resolutions = quick ? std::vector<std::string>{"512", "2048"}
+                                                           : std::vector<std::string>{"512", "1024", "2048", "4096"};
+        const std::vector<std::string> filters = quick ? std::vector<std::string>{"hard", "pcf3x3"}
+                                                       : std::vector<std::string>{"hard", "pcf3x3", "pcf5x5", "poisson"};
+        std::vector<std::vector<std::pair<std::string, std::string>>> out;
+        for (const auto& r : resolutions)
+            for (const auto& f : filters) out.push_back({{"shadow.resolution", r}, {"shadow.filter", f}});
+        return out;
+    }
+    Status setUp(BenchContext& c) override {
+        SceneSource source;
+        auto loaded = loadScene(c.options().scene, c.scene(), c.render(), c.registry(), c.log(), source);
+        if (!loaded) return loaded.error();
+        mLoaded = std::move(*loaded);
+        mSceneSettings = source.description ? source.description->settings : mLoaded.settings;
+        CameraController camera;
+        camera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
+        if (Transform* t = c.scene().get<Transform>(mLoaded.camera)) camera.apply(*t);
+        return {};
+    }
+    Status run(BenchContext& c, BenchRow& row) override {
+        // The case's keys over the scene's own settings; shadows priced every frame.
+        for (const auto& [key, value] : mSceneSettings)
+            if (c.caseValue(key).empty()) (void)c.set(key, value);
+        RenderSettings& settings = c.settings();
+        settings.shadow.cacheStatic = false;
+        aimSun(c.scene(), mLoaded.sun, sunDirection(settings.sun), settings.sun.color, settings.sun.intensity);
+        const SceneView view = c.measure(mLoaded.camera, row, {.hdr = true});
+        const ImageF hdr = c.render().capturedHdr();
+        const int debugView = settings.debugView;
+        settings.debugView = int(DebugView::ShadowFactor);
+        const bool drawn = c.render().renderFrame(view, settings, {.hdr = true});
+        settings.debugView = debugView;
+        if (!drawn || hdr.rgba.empty()) return Error{"quality: the frame could not be rendered"};
+        const std::vector<uint8_t> gpuLit = litMask(c.render().capturedHdr());
+        if (Status s = updateReference(c, view); !s) return s;
+        const metrics::PixelMask& mask = mAovs.hit;
+        row.metrics = {{"misclassification", metrics::shadowMisclassification(mAovs.lit, gpuLit, mask)},
+                       {"psnr_hdr", metrics::psnr(hdr, mReferenceHdr, mPeak, mask)}};
+        return {};
+    }
+    Status finish(BenchContext& c, const std::vector<BenchRow>& rows) override {
+        if (!c.options().saveProfile) return {};
+        SceneQualityProfile profile{.device = c.render().deviceName(),
+                                    .scene = mLoaded.name,
+                                    .date = today(),
+                                    .width = c.width(),
+                                    .height = c.height()};
+        for (const BenchRow& r : rows)
+            profile.choices.push_back({.settings = r.settings,
+                                       .gpuMs = r.gpuTotalMedianMs,
+                                       .misclassification = r.metric("misclassification"),
+                                       .psnrDb = r.metric("psnr_hdr")});
+        const std::string path =
+            c.options().profilePath.empty() ? installedQualityProfilePath() : c.options().profilePath;
+        if (Status s = saveQualityProfile(path, profile); !s) return s;
+        std::printf("wrote the quality profile of '%s' on %s to %s\n", mLoaded.name.c_str(), profile.device.c_str(),
+                    path.c_str());
+        return {};
+    }
+    void tearDown(BenchContext& c) override {
+        releaseScene(mLoaded, c.scene(), c.render());
+        mReference.reset();
+    }
+    ChartSpec chart() const override {
+        return {.yMetric = "misclassification",
+                .yLabel = "misclassified pixels (GPU lit/shadowed vs ray-traced), fraction",
+                .title = "One scene: shadow settings, cost against misclassification",
+                .logY = true};
+    }
+
+private:
+    // The reference depends on the view and the sun, not on the case: traced once.
+    Status updateReference(BenchContext& c, const SceneView& view) {
+        if (mReference) return {};
+        auto scene = referenceSceneOf(c.scene(), view, c.settings());
+        if (!scene) return Error{"quality: scene '" + mLoaded.name + "': " + scene.error().message};
+        mReference = std::make_unique<ReferenceRenderer>(*scene);
+        mReferenceHdr = mReference->render(c.width(), c.height());
+        mAovs = mReference->renderAovs(c.width(), c.height());
+        mPeak = 0.0;
+        for (size_t i = 0; i < mAovs.hit.size(); ++i)
+            if (mAovs.hit[i])
+                for (size_t k = 0; k < 3; ++k) mPeak = std::max(mPeak, double(mReferenceHdr.rgba[i * 4 + k]));
+        return {};
+    }
+
+    LoadedScene mLoaded;
+    std::vector<std::pair<std::string, std::string>> mSceneSettings;
+    std::unique_ptr<ReferenceRenderer> mReference;
+    ImageF mReferenceHdr;
+    ReferenceAovs mAovs;
+    double mPeak = 1.0;
+};
+
+} // namespace
+
+std::unique_ptr<Experiment> makeQualityExperiment() { return std::make_unique<QualityExperiment>(); }
+
+} // namespace penumbra
