@@ -73,6 +73,7 @@ struct FrameUniforms {
                           // z = depth slices / log(y / x), w unused
     vec4 depthRange;      // x = camera near plane, y = camera far plane
     ivec4 gridInfo;       // x = cells in the light grid (tiles, or clusters over every slice), y = depth slices
+    vec4 worldOrigin;     // xyz = world position of the origin of what is drawn (the camera: every position above is camera-relative)
 };
 
 // A point or spot light in world space.
@@ -108,7 +109,7 @@ struct PostPush {
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
-static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 5 * 16);
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 6 * 16);
 static_assert(sizeof(penumbra::gpu::GpuLight) == 64);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 128); // the smallest maxPushConstantsSize Vulkan allows
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);

@@ -16,14 +16,17 @@ layout(set = 0, binding = 4) buffer Captured { vec4 capturedPositions[]; };
 #endif
 
 void main() {
-    // The model matrix places the grid (translation and uniform scale of the rest XZ plane).
-    vec2 rest = (draw.model * vec4(inPosition, 1.0)).xz;
+    // The model matrix places the grid (translation and uniform scale of the rest XZ plane). The
+    // waves' phases follow world coordinates, not camera-relative ones.
+    vec2 rest = (draw.model * vec4(inPosition, 1.0)).xz + frame.worldOrigin.xz;
     vec3 world = gerstnerPosition(rest, frame.cameraPosition.w);
+    world.xz -= frame.worldOrigin.xz;
     world.y += draw.model[3].y;
     outWorldPos = world;
     outRestXz = rest;
 #ifdef PENUMBRA_CAPTURE_POSITIONS
-    if (gl_VertexIndex < capturedPositions.length()) capturedPositions[gl_VertexIndex] = vec4(world, 1.0);
+    if (gl_VertexIndex < capturedPositions.length())
+        capturedPositions[gl_VertexIndex] = vec4(world + frame.worldOrigin.xyz, 1.0);
 #endif
     gl_Position = frame.viewProj * vec4(world, 1.0);
 }

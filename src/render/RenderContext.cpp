@@ -3,6 +3,7 @@
 
 #include "core/Paths.h"
 #include "penumbra/window/Window.h"
+#include "render/CameraRelative.h"
 #include "render/FrameResources.h"
 #include "render/LightBuffers.h"
 #include "render/FrameUniformsBuilder.h"
@@ -188,6 +189,7 @@ Result<SamplerHandle> RenderContext::createSampler(const SamplerDescription& des
 void RenderContext::destroy(SamplerHandle sampler) { mManager->destroy(sampler); }
 void RenderContext::destroy(MaterialHandle material) { mManager->destroy(material); }
 size_t RenderContext::liveResourceCount() const { return mManager->liveCount(); }
+size_t RenderContext::pipelineCount() const { return mPipelines->size(); }
 
 void RenderContext::reloadChangedShaders() {
     auto changed = mShaders->pollChanges();
@@ -288,24 +290,30 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     const bool hasCasters = std::any_of(view.draws.begin(), view.draws.end(), [](const DrawItem& d) { return d.castShadows; });
     const bool shadowsOn = settings.shadow.enabled && hasCasters;
     const ShadowPass::LightFit light = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
-    const gpu::FrameUniforms uniforms =
-        makeFrameUniforms(view, settings, light, shadowRes, shadowsOn, extent, plan, mCellCapacity);
+    // Everything below draws the camera-relative view (CameraRelative.h); the shadow map's key
+    // stays in world space, so moving the camera does not re-render a static map.
+    const SceneView drawn = cameraRelative(view);
+    ShadowPass::LightFit drawnLight = light;
+    drawnLight.viewProj = translatedBy(light.viewProj, view.cameraPosition);
+    gpu::FrameUniforms uniforms =
+        makeFrameUniforms(drawn, settings, drawnLight, shadowRes, shadowsOn, extent, plan, mCellCapacity);
+    uniforms.worldOrigin = glm::vec4(view.cameraPosition, 0.0f);
     std::memcpy(mFrameResources->uniforms(frame->index), &uniforms, sizeof(uniforms));
     const gpu::WaterUniforms water = makeWaterUniforms(settings.water);
     std::memcpy(mFrameResources->waterUniforms(frame->index), &water, sizeof(water));
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame->index);
     VkCommandBuffer cmd = frame->cmd;
-    mLightBuffers->record(cmd, frame->index, view.lights, view.view);
+    mLightBuffers->record(cmd, frame->index, drawn.lights, drawn.view);
 
     const uint64_t key = shadowsOn ? shadowMapKey(view, light.viewProj, shadowRes) : 0;
     if (shadowsOn && !(settings.shadow.cacheStatic && key == mShadowKey)) {
         mShadowKey = key;
         mShadowRenders++;
         mFrames->beginPass(*frame, uint32_t(PassId::Shadow));
-        mShadowPass->record(cmd, view, *mManager, frameSet, mDrawCalls);
+        mShadowPass->record(cmd, drawn, *mManager, frameSet, mDrawCalls);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
     }
-    recordScene(*frame, plan, view, settings, shadowsOn, capture.countLights);
+    recordScene(*frame, plan, drawn, settings, shadowsOn, capture.countLights);
     LightBuffers::recordHostRead(cmd);
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
     mPostPass->record(cmd, frame->target, settings.post);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Where shadow mapping is known to fail: grazing and overhead suns, a sun below the horizon,
-// light parallel to the light-view up vector. Each case asserts a bound on its metric.
+// light parallel to the light-view up vector, a scene 10^5 and 10^6 units from the origin. Each
+// case asserts a bound on its metric.
 #include "penumbra/hierarchy/Primitives.h"
 #include "support/CpuShading.h"
 #include "support/HeadlessFixture.h"
@@ -127,6 +128,49 @@ TEST_F(Stability, ZeroSizeBoundsDoNotBreakTheShadowFit) {
     mSun = addSun(sunFrom(0.0f, 50.0f), glm::vec3(1.0f), 1.0f);
     renderOnce(mCamera, RenderSettings{}, {.hdr = true});
     EXPECT_TRUE(allFinite(mRender->capturedHdr()));
+}
+
+// 10^5 and 10^6 units from the origin the scene must look as it does at the origin: the GPU
+// draws it camera-relative (CameraRelative.h). Everything, camera included, moves by the same
+// offset (exact in float: every coordinate stays a multiple of 1/16), so only the renderer's own
+// precision can tell the images apart. Drawn in world coordinates instead, 10^6 flips 2 % of the
+// pixels' lit state and changes 3.6 % of them by more than 1 %; 10^5 stays within these bounds
+// either way (what is left comes from the shadow map's fit, made in world space so that it does
+// not shimmer when the camera moves).
+TEST_F(Stability, FarFromTheOriginShadowsAndShadingMatchTheOrigin) {
+    addObject(mCube, mMaterial, {0, 1, 0});
+    addObject(mCube, mMaterial, {-3, 0.5f, -4}, glm::vec3(0.5f, 0.5f, 3.0f));
+    aim(sunFrom(30.0f, 35.0f));
+    RenderSettings s;
+    s.sky.enabled = false;
+    RenderSettings shadowView = s;
+    shadowView.debugView = int(DebugView::ShadowFactor);
+    auto render = [&](const RenderSettings& settings) {
+        renderOnce(mCamera, settings, {.hdr = true});
+        return mRender->capturedHdr();
+    };
+    const ImageF nearHdr = render(s), nearShadow = render(shadowView);
+    glm::vec3 placed{0.0f};
+    for (float distance : {1.0e5f, 1.0e6f}) {
+        const glm::vec3 offset{distance, 0.0f, -distance};
+        mScene.each<Transform>([&](Entity e, Transform& t) {
+            if (e != mSun) t.position += offset - placed;
+        });
+        placed = offset;
+        const ImageF farHdr = render(s), farShadow = render(shadowView);
+        const double pixels = double(nearHdr.rgba.size() / 4);
+        // Shadow factors, pixel for pixel (the background reads 0 in both).
+        size_t flipped = 0, off = 0;
+        for (size_t i = 0; i < nearShadow.rgba.size(); i += 4) flipped += (nearShadow.rgba[i] < 0.5f) != (farShadow.rgba[i] < 0.5f);
+        for (size_t i = 0; i < nearHdr.rgba.size(); i += 4)
+            for (size_t c = 0; c < 3; ++c)
+                if (std::abs(nearHdr.rgba[i + c] - farHdr.rgba[i + c]) > 0.01f * std::max(nearHdr.rgba[i + c], 0.05f)) {
+                    ++off;
+                    break;
+                }
+        EXPECT_LE(double(flipped) / pixels, 0.005) << distance << ": " << flipped << " pixels changed lit state";
+        EXPECT_LE(double(off) / pixels, 0.015) << distance << ": " << off << " pixels differ by more than 1 %";
+    }
 }
 
 } // namespace

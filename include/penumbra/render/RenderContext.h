@@ -117,6 +117,9 @@ public:
     Result<SamplerHandle> createSampler(const SamplerDescription& desc);
     void destroy(SamplerHandle sampler);
     size_t liveResourceCount() const;
+    // Pipelines held by the pipeline cache: one per distinct pipeline state asked for so far; a
+    // shader reload replaces pipelines, it never adds any.
+    size_t pipelineCount() const;
 
     // Records and submits one frame. Returns false when nothing could be drawn (minimised window).
     bool renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture = {});
