@@ -17,6 +17,7 @@ add_library(penumbra_core STATIC
   assets/GltfMeshBuilder.cpp
   assets/GltfSceneGraph.cpp
   assets/GltfValidator.cpp
+  assets/GltfVersion.cpp
   assets/MeshSanitizer.cpp
 )
 target_include_directories(penumbra_core PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -24,12 +25,18 @@ target_compile_definitions(penumbra_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_
 # Debian's prebuilt libtinygltf.so (stb image loading compiled in, replaced at run time by
 # src/assets); tiny_gltf.h includes <stb_image.h>, found through PkgConfig::STB's /usr/include/stb.
 find_package(TinyGLTF CONFIG REQUIRED)
-target_link_libraries(penumbra_core PUBLIC glm::glm PRIVATE PkgConfig::STB TinyGLTF::TinyGLTF penumbra_warnings)
+target_link_libraries(penumbra_core PUBLIC glm::glm PRIVATE PkgConfig::STB TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+  penumbra_warnings)
 
 include(${CMAKE_CURRENT_LIST_DIR}/EngineSources.cmake)
 # The engine is compiled once (penumbra_engine_objects) and archived twice: penumbra_engine with
 # the GLFW window (the app and every test), penumbra_engine_headless with the window stubs.
 add_library(penumbra_engine_objects OBJECT ${PENUMBRA_ENGINE_SOURCES})
+# Debian's glslang is built without RTTI, so UBSan's vptr check (which needs the typeinfo of
+# glslang::TShader and TProgram) cannot link in the one file that uses it.
+if(PENUMBRA_SANITIZE)
+  set_source_files_properties(render/shader/ShaderCompiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 target_include_directories(penumbra_engine_objects PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders/include)
 target_compile_definitions(penumbra_engine_objects PUBLIC
   PENUMBRA_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"

@@ -8,6 +8,19 @@ set(PENUMBRA_TEST_ENV
   "PENUMBRA_TEST_OUT=${CMAKE_BINARY_DIR}/test-out"
   "PENUMBRA_GOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden"
   "PENUMBRA_BIN=$<TARGET_FILE:penumbra>")
+# Sanitizer builds: LeakSanitizer ignores leaks inside the driver stack (tools/lsan-suppressions.txt
+# says which and why; support/KeepModulesLoaded.cpp keeps those libraries nameable) and any UBSan
+# report fails the test. The preloaded module comes before the ASan runtime, hence the option.
+if(PENUMBRA_SANITIZE)
+  add_library(penumbra_keep_modules_loaded MODULE support/KeepModulesLoaded.cpp)
+  target_compile_options(penumbra_keep_modules_loaded PRIVATE -fno-sanitize=all)
+  target_link_options(penumbra_keep_modules_loaded PRIVATE -fno-sanitize=all)
+  list(APPEND PENUMBRA_TEST_ENV
+    "LD_PRELOAD=$<TARGET_FILE:penumbra_keep_modules_loaded>"
+    "ASAN_OPTIONS=verify_asan_link_order=0"
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tools/lsan-suppressions.txt:print_suppressions=0"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+endif()
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime ${CMAKE_BINARY_DIR}/test-out)
 
 # penumbra_add_test(NAME <name> SOURCES <files...> LIBS <libs...> [TIMEOUT s])
@@ -22,6 +35,9 @@ function(penumbra_add_test)
   # One ctest entry per executable: gtest_discover_tests would split the ENVIRONMENT list.
   add_test(NAME ${T_NAME} COMMAND ${T_NAME} --gtest_color=no)
   set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${PENUMBRA_TEST_ENV}")
+  if(PENUMBRA_SANITIZE)
+    add_dependencies(${T_NAME} penumbra_keep_modules_loaded)
+  endif()
 endfunction()
 
 add_library(penumbra_test_support STATIC
@@ -36,6 +52,7 @@ penumbra_add_test(NAME penumbra_core_tests LIBS penumbra_core penumbra_test_supp
   core/ParameterRegistryTests.cpp
   core/ImageTests.cpp
   assets/GltfLoaderTests.cpp assets/GltfHostileFileTests.cpp assets/GltfHostileDataTests.cpp
+  assets/GltfVersionTests.cpp
   core/GerstnerTests.cpp
   hierarchy/ComponentPoolTests.cpp
   hierarchy/HierarchyContextTests.cpp

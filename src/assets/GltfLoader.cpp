@@ -9,6 +9,7 @@
 #include "assets/GltfMeshBuilder.h"
 #include "assets/GltfSceneGraph.h"
 #include "assets/GltfValidator.h"
+#include "assets/GltfVersion.h"
 #include "assets/LoadBudget.h"
 
 #include <tiny_gltf.h>
@@ -54,11 +55,12 @@ Result<tinygltf::Model> parse(const std::vector<uint8_t>& bytes, const std::stri
         }
     }
     if (bytes.size() > std::numeric_limits<uint32_t>::max()) return Error{fileName + ": larger than 4 GiB"};
-    if (std::optional<size_t> at =
-            excessiveJsonNesting(gltfJsonText(bytes.data(), bytes.size()), kMaxJsonNesting)) {
+    const JsonText json = gltfJsonText(bytes.data(), bytes.size());
+    if (std::optional<size_t> at = excessiveJsonNesting(json, kMaxJsonNesting)) {
         return Error{fileName + ": JSON nested deeper than " + std::to_string(kMaxJsonNesting) +
                      " levels (at byte " + std::to_string(*at) + " of the JSON)"};
     }
+    if (Status status = checkGltfVersion(json, fileName); !status) return status.error();
 
     tinygltf::Model gltf;
     tinygltf::TinyGLTF loader;

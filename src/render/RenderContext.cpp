@@ -192,6 +192,11 @@ size_t RenderContext::liveResourceCount() const { return mManager->liveCount(); 
 size_t RenderContext::pipelineCount() const { return mPipelines->size(); }
 
 void RenderContext::reloadChangedShaders() {
+    if (!mShaders->anyChanged()) return;
+    // The compiler runs in a forked child (CompilerProcess). A fork while lavapipe's threads are
+    // rendering can hand the child an allocator lock that nobody releases (seen under ASan: the
+    // child hangs until its timeout and the reload is lost); an idle GPU has no such threads busy.
+    mFrames->waitIdle();
     auto changed = mShaders->pollChanges();
     if (!changed.empty()) mPipelines->reload(changed);
 }

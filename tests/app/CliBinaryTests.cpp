@@ -88,8 +88,8 @@ bool drain(int outFd, int errFd, RunResult& result, Clock::time_point deadline) 
 }
 
 // Runs $PENUMBRA_BIN without DISPLAY and WAYLAND_DISPLAY, so that it never opens a window.
-// With termAfterSeconds > 0 it is sent SIGTERM after that long.
-RunResult runPenumbra(const std::vector<std::string>& args, double termAfterSeconds = 0.0) {
+// With termAfterSeconds > 0 it is sent `stopSignal` after that long.
+RunResult runPenumbra(const std::vector<std::string>& args, double termAfterSeconds = 0.0, int stopSignal = SIGTERM) {
     RunResult result;
     const std::string bin = envOr("PENUMBRA_BIN", "");
     if (bin.empty()) {
@@ -133,7 +133,7 @@ RunResult runPenumbra(const std::vector<std::string>& args, double termAfterSeco
         if (termAfterSeconds > 0.0) {
             done = drain(outPipe[0], errPipe[0], result,
                          start + std::chrono::milliseconds(int64_t(termAfterSeconds * 1000.0)));
-            if (!done) kill(pid, SIGTERM);
+            if (!done) kill(pid, stopSignal);
         }
         if (!done && !drain(outPipe[0], errPipe[0], result, start + kRunTimeout)) {
             result.timedOut = true;
@@ -274,6 +274,34 @@ TEST(CliBinary, SigtermWritesARecoveryAutosaveThatTheNextStartOffers) {
     const RunResult reopen = runPenumbra({"--headless", "--frames", "1", "--size", "64x36", "--scene", dir + "/default.recovery.json"});
     EXPECT_EQ(reopen.exitCode, 0) << reopen;
     unsetenv("PENUMBRA_RECOVERY_DIR");
+}
+
+// SIGINT, with the user's scene file in the recovery folder itself: the autosave goes to a file
+// of its own and the user's file stays byte for byte as it was.
+TEST(CliBinary, SigintWritesARecoveryAutosaveBesideTheUsersFile) {
+    const std::string dir = outputPath("recovery-sigint");
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string mine = dir + "/mine.json";
+    std::string original = readFile(std::string(PENUMBRA_RESOURCE_DIR) + "/scenes/default.json");
+    const size_t name = original.find("\"name\": \"default\"");
+    ASSERT_NE(name, std::string::npos);
+    original.replace(name, 17, "\"name\": \"mine\"");
+    std::ofstream(mine, std::ios::binary) << original;
+    setenv("PENUMBRA_RECOVERY_DIR", dir.c_str(), 1);
+    const RunResult r = runPenumbra(
+        {"--headless", "--frames", "1000000", "--size", "64x36", "--scene", mine, "--set", "sun.elevation=31"}, 2.0,
+        SIGINT);
+    unsetenv("PENUMBRA_RECOVERY_DIR");
+    EXPECT_EQ(r.exitCode, 4) << r; // kExitInterrupted
+    const std::string says = "interrupted (SIGINT): the scene was autosaved to ";
+    const size_t at = r.err.find(says);
+    ASSERT_NE(at, std::string::npos) << r;
+    const std::string saved = r.err.substr(at + says.size(), r.err.find('\n', at) - at - says.size());
+    EXPECT_EQ(saved.rfind(dir + "/", 0), 0u) << saved;
+    EXPECT_NE(saved, mine);
+    EXPECT_NE(readFile(saved).find("\"sun.elevation\": 31"), std::string::npos) << saved;
+    EXPECT_EQ(readFile(mine), original) << "the user's scene file was changed";
 }
 
 // Faults injected at the N-th checked Vulkan call (PENUMBRA_INJECT_VK_FAULT) end the process

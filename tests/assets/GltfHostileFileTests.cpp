@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Hostile files and containers: URIs, file types, GLB framing, caps, images.
 #include "assets/TriangleGltf.h"
+#include "support/DeadlineChild.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -211,6 +212,30 @@ TEST(GltfHostile, UndecodableImagesAreLeftOutWithAWarning) {
     EXPECT_TRUE(anyWarningContains(*model, "unrecognised format")) << test::joined(model->warnings);
     EXPECT_FALSE(fs::exists(dir.path() / "pwned"));
     EXPECT_FALSE(fs::exists("pwned"));
+}
+
+// A Radiance HDR texture whose RLE run count of 0 hangs stb_image 2.27 (CVE-2021-42715): refused by
+// the signature allow-list before decoding, so the model loads without it, within the deadline.
+TEST(GltfHostile, RadianceHdrTextureIsLeftOutWithoutDecoding) {
+    TempDir dir;
+    const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n";
+    std::vector<uint8_t> hdr(header.begin(), header.end());
+    hdr.insert(hdr.end(), {2, 2, 0, 8, 0});
+    test::writeBytes(dir.file("sky.hdr"), hdr);
+    TriangleGltf gltf;
+    gltf.extra = R"("images":[{"uri":"sky.hdr"}],"textures":[{"source":0}],
+        "materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],)";
+    gltf.attributes = R"({"POSITION":0},"material":0)";
+    const test::ChildResult r = test::runWithDeadline(
+        [&] {
+            Result<Model> model = loadTriangle(dir.path(), gltf);
+            if (!model) return "error: " + model.error().message;
+            return std::to_string(model->textures.size()) + " textures; " + test::joined(model->warnings);
+        },
+        10);
+    ASSERT_TRUE(r.finished) << "the loader hung or crashed (signal " << r.signal << ")";
+    EXPECT_TRUE(contains(r.output, "0 textures; ")) << r.output;
+    EXPECT_TRUE(contains(r.output, "model.gltf: image 'images[0] (sky.hdr)': unrecognised format")) << r.output;
 }
 
 } // namespace

@@ -31,11 +31,12 @@ struct TriangleGltf {
         R"([{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}])";
     std::string nodes = R"([{"mesh":0}])";
     std::string sceneNodes = "[0]";
+    std::string asset = R"({"version":"2.0"})";
     std::string extra; // further top-level members, each followed by a comma
 
     std::string json() const {
         const std::string uri = bufferUri.empty() ? "" : R"("uri":")" + bufferUri + R"(",)";
-        return R"({"asset":{"version":"2.0"},)" + extra + R"("scene":0,"scenes":[{"nodes":)" + sceneNodes +
+        return R"({"asset":)" + asset + "," + extra + R"("scene":0,"scenes":[{"nodes":)" + sceneNodes +
                R"(}],"nodes":)" + nodes + R"(,"meshes":[{"primitives":[{"attributes":)" + attributes + indices +
                mode + R"(}]}],"accessors":)" + accessors + R"(,"bufferViews":)" + bufferViews +
                R"(,"buffers":[{)" + uri + R"("byteLength":)" + std::to_string(byteLength) + "}]}";

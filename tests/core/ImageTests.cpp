@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "penumbra/core/Image.h"
+#include "support/DeadlineChild.h"
 
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
@@ -250,6 +251,40 @@ TEST_F(ImageFileTest, SignaturelessAndUnhandledFormatsAreRejected) {
     std::string hdr = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 1\n";
     writeBytes("image.hdr", std::vector<uint8_t>(hdr.begin(), hdr.end()));
     EXPECT_FALSE(readImage8(path("image.hdr")).ok());
+}
+
+// Radiance HDR whose first scanline is new-style RLE with a run count of 0. stb_image 2.27 (Debian's
+// libstb0) never advances on such a count and loops forever at the end of the data
+// (CVE-2021-42715); both of its signatures are built.
+std::vector<uint8_t> zeroRunHdr(const std::string& signature) {
+    const std::string header = signature + "\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n";
+    std::vector<uint8_t> bytes(header.begin(), header.end());
+    bytes.insert(bytes.end(), {2, 2, 0, 8, 0}); // RLE marker, width 8, then a count of 0
+    return bytes;
+}
+
+// Radiance HDR is outside the signature allow-list, so the hostile file never reaches stb_image:
+// refused at once (the deadline turns a regression into a failure instead of a hung suite).
+TEST_F(ImageFileTest, RadianceHdrWithAZeroRunLengthIsRefusedBeforeDecoding) {
+    for (const std::string signature : {"#?RADIANCE", "#?RGBE"}) {
+        const std::vector<uint8_t> hdr = zeroRunHdr(signature);
+        writeBytes("sky.hdr", hdr);
+        writeBytes("sky.png", hdr);
+        const test::ChildResult r = test::runWithDeadline(
+            [&] {
+                std::string out;
+                for (const Result<Image8>& read : {decodeImage8(hdr.data(), hdr.size(), "memory.hdr"),
+                                                    readImage8(path("sky.hdr")), readImage8(path("sky.png"))})
+                    out += (read.ok() ? std::string("decoded") : read.error().message) + "\n";
+                return out;
+            },
+            10);
+        ASSERT_TRUE(r.finished) << signature << ": the loader hung or crashed (signal " << r.signal << ")";
+        const std::string accepted = "': unrecognised format (accepted: PNG, JPEG, BMP by signature)\n";
+        EXPECT_EQ(r.output, "image 'memory.hdr" + accepted + "image '" + path("sky.hdr") + accepted + "image '" +
+                                path("sky.png") + accepted)
+            << signature;
+    }
 }
 
 TEST_F(ImageFileTest, ZeroByteFileIsAnError) {

@@ -105,7 +105,9 @@ TEST(FuzzReplay, EveryRegressionReturnsAndOpenOnesStillReproduce) {
 TEST(FuzzReplay, RefusalsNameTheCause) {
     EXPECT_TRUE(contains(runSeed("gltf", "bad-uri-outside-folder.gltf").error, "outside the model folder"));
     EXPECT_TRUE(contains(runSeed("gltf", "bad-missing-asset.gltf").error, "input.gltf: \"asset\""));
+    EXPECT_TRUE(contains(runSeed("gltf", "bad-asset-version-1.gltf").error, "input.gltf: asset.version \"1.0\""));
     EXPECT_TRUE(contains(runSeed("glb", "bad-version-1.glb").error, "input.glb:"));
+    EXPECT_TRUE(contains(runSeed("image", "bad-hdr-zero-run.hdr").error, "unrecognised format"));
     EXPECT_TRUE(contains(runSeed("image", "bad-not-an-image.txt").error, "unrecognised format"));
     EXPECT_TRUE(contains(runSeed("image", "bad-too-wide.png").error, "100000"));
     EXPECT_TRUE(contains(runSeed("scene", "bad-unknown-setting.json").error, "/settings/sun.elevaton"));

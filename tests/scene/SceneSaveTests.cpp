@@ -12,7 +12,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <random>
 
@@ -107,33 +111,84 @@ TEST(SceneSave, KeepsTheFileModeAndFollowsSymbolicLinks) {
     EXPECT_EQ(readText(real + ".bak"), serializeScene(namedScene("old")));
 }
 
-// E5: a save killed at any point leaves the old or the new complete file, and the next save
-// removes the killed one's temporary file.
+uint32_t killSeed() {
+    const char* v = std::getenv("PENUMBRA_KILL_SEED");
+    return v && *v ? uint32_t(std::strtoul(v, nullptr, 10)) : 20240611u;
+}
+
+// E5: 1000 saves killed at random moments leave the old or the new complete file (and backup),
+// and the next save removes the killed ones' temporary files. Each round forks a child that
+// saves once (its first save is slower: copy-on-write faults), says it is ready, then saves a and
+// b in turn; it is SIGKILLed after a random delay of up to two saves' duration from then.
+// PENUMBRA_KILL_SEED=N replays the same delays.
 TEST(SceneSave, KilledSavesLeaveTheOldOrTheNewFile) {
+    using Clock = std::chrono::steady_clock;
+    constexpr int kKills = 1000;
     TempDir dir;
     const std::string path = dir.path() + "/scene.json";
-    const SceneDescription a = namedScene("a", 300), b = namedScene("b", 300);
+    // Files of several pages, small enough for 1000 rounds in a minute under ASan too.
+    const SceneDescription a = namedScene("a", 64), b = namedScene("b", 64);
     const std::string textA = serializeScene(a), textB = serializeScene(b);
     ASSERT_TRUE(saveSceneFileAtomic(path, a).ok());
-    ASSERT_TRUE(saveSceneFileAtomic(path, a).ok()); // now there is a backup to keep
-    std::mt19937 random(99);
-    for (int round = 0; round < 30; ++round) {
+    const auto measureStart = Clock::now();
+    constexpr int kTimedSaves = 10;
+    for (int i = 0; i < kTimedSaves; ++i) ASSERT_TRUE(saveSceneFileAtomic(path, i % 2 ? b : a).ok());
+    const auto saveMicros = std::max<int64_t>(
+        1, std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - measureStart).count() / kTimedSaves);
+    ASSERT_EQ(readText(path), textB);
+
+    const uint32_t seed = killSeed();
+    std::printf("[kill] seed %u (PENUMBRA_KILL_SEED), %zu-byte files, one save takes %lld us, %d kills after 0..%lld "
+                "us\n",
+                seed, textA.size(), (long long)saveMicros, kKills, (long long)(2 * saveMicros));
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<int64_t> delay(0, 2 * saveMicros);
+    int leftTempFile = 0, sawA = 0, sawB = 0;
+    for (int round = 0; round < kKills; ++round) {
+        int ready[2];
+        ASSERT_EQ(::pipe(ready), 0);
         const pid_t pid = ::fork();
         if (pid == 0) {
-            for (int i = 0;; ++i) (void)saveSceneFileAtomic(path, i % 2 ? a : b);
+            ::close(ready[0]);
+            (void)saveSceneFileAtomic(path, round % 2 ? a : b);
+            const char go = 1;
+            if (::write(ready[1], &go, 1) != 1) ::_exit(2);
+            for (int i = round + 1;; ++i) (void)saveSceneFileAtomic(path, i % 2 ? a : b);
         }
+        ::close(ready[1]);
         ASSERT_GT(pid, 0);
-        ::usleep(useconds_t(1000 + random() % 20000));
+        char go = 0;
+        const bool started = ::read(ready[0], &go, 1) == 1;
+        ::close(ready[0]);
+        const auto delayUs = delay(random);
+        if (started && delayUs > 0) ::usleep(useconds_t(delayUs));
         ::kill(pid, SIGKILL);
         int status = 0;
         ::waitpid(pid, &status, 0);
+        ASSERT_TRUE(started) << "round " << round << ": the saving child did not start";
         const std::string now = readText(path);
-        ASSERT_TRUE(now == textA || now == textB) << "round " << round << ": " << now.size() << " bytes";
+        ASSERT_TRUE(now == textA || now == textB)
+            << "round " << round << " (" << delayUs << " us): " << now.size() << " bytes";
+        (now == textA ? sawA : sawB)++;
         const std::string backup = readText(path + ".bak");
-        ASSERT_TRUE(backup == textA || backup == textB) << "round " << round << ": " << backup.size() << " bytes";
+        ASSERT_TRUE(backup == textA || backup == textB)
+            << "round " << round << " (" << delayUs << " us): backup " << backup.size() << " bytes";
+        const std::string killedTemp = ".scene.json.tmp-" + std::to_string(pid) + "-";
+        for (const std::string& name : dir.entries()) {
+            if (name.rfind(killedTemp, 0) == 0) {
+                ++leftTempFile;
+                break;
+            }
+        }
     }
     ASSERT_TRUE(saveSceneFileAtomic(path, a).ok());
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"scene.json", "scene.json.bak"}));
+    std::printf("[kill] %d kills: %d left a temporary file (killed inside a save), the file held a %d times, b %d "
+                "times\n", kKills, leftTempFile, sawA, sawB);
+    // The delays must reach into the saves, or the test shows nothing.
+    EXPECT_GT(leftTempFile, 0);
+    EXPECT_GT(sawA, 0);
+    EXPECT_GT(sawB, 0);
 }
 
 TEST(SceneSave, ReadOnlyFolderFailsAndLeavesTheOriginal) {

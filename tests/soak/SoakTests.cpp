@@ -2,7 +2,8 @@
 // Soak (RELIABILITY.md E7): thousands of frames headless on lavapipe with validation on, switching
 // demo scenes, light counts and light pipelines, creating and destroying textured objects, and
 // hot-reloading a good and a broken post.frag in turn. Resident memory, live resources and
-// device memory must come back to the same values whenever the same state is reached again.
+// device memory must come back to the same values whenever the same state is reached again, and
+// the pipeline cache must stop growing once every scene was visited (one pipeline per state).
 //
 // PENUMBRA_SOAK_FRAMES overrides the frame count (docs/fuzzing.md, "Soak and sanitizers").
 #include "app/CameraController.h"
@@ -91,15 +92,17 @@ struct Snapshot {
     double seconds = 0.0; // since the start of the soak
     uint64_t rss = 0;
     size_t liveResources = 0;
+    size_t pipelines = 0;
     uint64_t deviceMemoryUsed = 0;
     uint64_t deviceMemoryReserved = 0;
 };
 
 std::string describe(const Snapshot& s) {
-    char text[160];
-    std::snprintf(text, sizeof text, "frame %u (%.0f s): RSS %.1f MiB, %zu live resources, device memory %.2f / %.2f MiB",
-                  s.frame, s.seconds, double(s.rss) / 1048576.0, s.liveResources, double(s.deviceMemoryUsed) / 1048576.0,
-                  double(s.deviceMemoryReserved) / 1048576.0);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "frame %u (%.0f s): RSS %.1f MiB, %zu live resources, %zu pipelines, device memory %.2f / %.2f MiB",
+                  s.frame, s.seconds, double(s.rss) / 1048576.0, s.liveResources, s.pipelines,
+                  double(s.deviceMemoryUsed) / 1048576.0, double(s.deviceMemoryReserved) / 1048576.0);
     return text;
 }
 
@@ -184,8 +187,8 @@ protected:
 
     Snapshot snapshot(uint32_t frame, double seconds) const {
         const RenderStats stats = mRender->stats();
-        return {frame, seconds, residentBytes(), mRender->liveResourceCount(), stats.deviceMemoryUsed,
-                stats.deviceMemoryReserved};
+        return {frame, seconds, residentBytes(), mRender->liveResourceCount(), mRender->pipelineCount(),
+                stats.deviceMemoryUsed, stats.deviceMemoryReserved};
     }
 
     static RenderSettings baseSettings() {
@@ -316,6 +319,12 @@ TEST_F(Soak, ScenesLightsResourcesAndShaderReloadsStayFlat) {
     const Snapshot& last = snapshots.back();
     if (baseline && last.frame > baseline->frame) {
         EXPECT_EQ(last.liveResources, baseline->liveResources) << describe(*baseline) << "\n" << describe(last);
+        // Every pipeline state was reached in the first visits; later visits and reloads add none.
+        for (const Snapshot& s : snapshots) {
+            if (s.frame > baseline->frame) {
+                EXPECT_EQ(s.pipelines, baseline->pipelines) << describe(*baseline) << "\n" << describe(s);
+            }
+        }
         EXPECT_EQ(last.deviceMemoryUsed, baseline->deviceMemoryUsed) << describe(*baseline) << "\n" << describe(last);
         EXPECT_LT(last.rss, baseline->rss + kRssBound) << describe(*baseline) << "\n" << describe(last);
     } else {

@@ -161,6 +161,12 @@ Result<const std::vector<uint32_t>*> ShaderLibrary::get(const std::string& name)
     return &it->second.spirv;
 }
 
+bool ShaderLibrary::anyChanged() {
+    for (const auto& [name, entry] : mEntries)
+        if (mtimesOf(entry.dependencies) != entry.mtimes) return true;
+    return false;
+}
+
 std::vector<std::string> ShaderLibrary::pollChanges() {
     std::vector<std::string> changed;
     for (auto& [name, entry] : mEntries) {

@@ -23,6 +23,8 @@ public:
     Result<const std::vector<uint32_t>*> get(const std::string& name);
     // Names whose sources changed and that recompiled successfully since the last poll.
     std::vector<std::string> pollChanges();
+    // Whether pollChanges() would find an edited file (no compiling).
+    bool anyChanged();
 
     uint64_t cacheHits() const { return mCacheHits; }
     uint64_t compiles() const { return mCompiles; }
