@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -37,6 +38,13 @@ std::string label(const BenchRow& row, const std::vector<BenchRow>& all) {
 }
 
 } // namespace
+
+std::string benchDate() {
+    const std::time_t t = std::time(nullptr);
+    char buf[16];
+    std::strftime(buf, sizeof(buf), "%Y-%m-%d", std::gmtime(&t));
+    return buf;
+}
 
 Status writeBenchCsv(const std::string& path, const std::string& device, const std::string& date, uint32_t width,
                      uint32_t height, const std::vector<BenchRow>& rows) {

@@ -9,6 +9,9 @@
 namespace penumbra {
 
 // CSV: device, date, size, the settings, GPU ms per pass (median, p95), totals, CPU ms, metrics.
+// Today's date in UTC, YYYY-MM-DD: the date column of CSV files and profiles.
+std::string benchDate();
+
 Status writeBenchCsv(const std::string& path, const std::string& device, const std::string& date, uint32_t width,
                      uint32_t height, const std::vector<BenchRow>& rows);
 // Indices of the rows on the Pareto front of (x = GPU total median, y = metric), lower is better.

@@ -8,17 +8,9 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 
 namespace penumbra {
 namespace {
-
-std::string today() {
-    const std::time_t t = std::time(nullptr);
-    char buf[16];
-    std::strftime(buf, sizeof(buf), "%Y-%m-%d", std::gmtime(&t));
-    return buf;
-}
 
 std::string describe(const std::vector<std::pair<std::string, std::string>>& settings) {
     std::string s;
@@ -72,7 +64,7 @@ int runOne(Experiment& experiment, const BenchOptions& options, Log& log, Render
         return kExitFailure;
     }
     const std::string base = options.outDir + "/" + experiment.name();
-    if (Status s = writeBenchCsv(base + ".csv", render.deviceName(), today(), render.targetWidth(), render.targetHeight(), rows);
+    if (Status s = writeBenchCsv(base + ".csv", render.deviceName(), benchDate(), render.targetWidth(), render.targetHeight(), rows);
         !s) {
         std::fprintf(stderr, "penumbra: %s\n", s.error().message.c_str());
         return kExitFailure;

@@ -163,6 +163,21 @@ double ssim(const ImageF& a, const ImageF& b, double dynamicRange, const PixelMa
 }
 double ssim(const Image8& a, const Image8& b, const PixelMask& mask) { return ssimOf(a, b, 255.0, mask); }
 
+double brightestChannel(const ImageF& image, const PixelMask& mask) {
+    double peak = 0.0;
+    for (size_t i = 0; i * 4 < image.rgba.size(); ++i)
+        if (selected(mask, i))
+            for (size_t k = 0; k < 3; ++k) peak = std::max(peak, double(image.rgba[i * 4 + k]));
+    return peak;
+}
+
+std::vector<uint8_t> litMask(const ImageF& shadowFactor, float threshold) {
+    std::vector<uint8_t> lit(size_t(shadowFactor.width) * shadowFactor.height);
+    for (size_t i = 0; i < lit.size() && i * 4 < shadowFactor.rgba.size(); ++i)
+        lit[i] = shadowFactor.rgba[i * 4] >= threshold ? 1 : 0;
+    return lit;
+}
+
 double shadowMisclassification(const std::vector<uint8_t>& referenceLit, const std::vector<uint8_t>& testLit,
                                const PixelMask& mask) {
     if (referenceLit.size() != testLit.size() || (!mask.empty() && mask.size() != referenceLit.size()))

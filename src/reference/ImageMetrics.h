@@ -40,4 +40,11 @@ double ssim(const Image8& a, const Image8& b, const PixelMask& mask = {}); // dy
 double shadowMisclassification(const std::vector<uint8_t>& referenceLit, const std::vector<uint8_t>& testLit,
                                const PixelMask& mask = {});
 
+// The largest RGB value of the selected pixels (a PSNR peak, an SSIM dynamic range); 0 if none.
+double brightestChannel(const ImageF& image, const PixelMask& mask = {});
+
+// Per pixel 1 where the red channel of a shadow-factor image (the GPU's DebugView::ShadowFactor)
+// is at least `threshold`, else 0: the lit mask shadowMisclassification compares.
+std::vector<uint8_t> litMask(const ImageF& shadowFactor, float threshold = 0.5f);
+
 } // namespace penumbra::metrics

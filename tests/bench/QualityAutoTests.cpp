@@ -14,6 +14,7 @@
 #include "penumbra/render/RenderContext.h"
 #include "reference/ImageMetrics.h"
 #include "reference/ReferenceRenderer.h"
+#include "scene/SceneFile.h"
 
 #include <gtest/gtest.h>
 
@@ -69,13 +70,8 @@ Measured measure(const std::string& sceneName, const QualityChoice& choice, Log&
     const ReferenceRenderer tracer(*reference);
     const ImageF want = tracer.render(kWidth, kHeight);
     const ReferenceAovs aovs = tracer.renderAovs(kWidth, kHeight);
-    std::vector<uint8_t> lit(size_t(kWidth) * kHeight);
-    double peak = 0.0;
-    for (size_t i = 0; i < lit.size(); ++i) {
-        lit[i] = factor.rgba[i * 4] >= 0.5f ? 1 : 0;
-        if (aovs.hit[i])
-            for (size_t k = 0; k < 3; ++k) peak = std::max(peak, double(want.rgba[i * 4 + k]));
-    }
+    const std::vector<uint8_t> lit = metrics::litMask(factor);
+    const double peak = metrics::brightestChannel(want, aovs.hit);
     releaseScene(*loaded, scene, **render);
     return {metrics::shadowMisclassification(aovs.lit, lit, aovs.hit), metrics::psnr(hdr, want, peak, aovs.hit)};
 }
@@ -109,18 +105,11 @@ TEST_P(QualityAuto, PicksCheaperSettingsThatMeetTheScenesBudget) {
     ASSERT_NE(profile, nullptr);
     EXPECT_EQ(profile->choices.size(), 4u);
 
-    HierarchyContext scratch;
-    RenderSettings settings;
-    CameraSettings cameraSettings;
-    ParameterRegistry registry;
-    bindSettings(registry, settings, cameraSettings);
-    SceneSource source;
-    auto loaded = loadScene(sceneName, scratch, **render, registry, log, source);
-    ASSERT_TRUE(loaded.ok());
-    ASSERT_TRUE(loaded->quality.has_value()) << "the demo scene states no budget";
-    const QualityBudget budget = *loaded->quality;
-    releaseScene(*loaded, scratch, **render);
     render->reset();
+    auto file = loadSceneFile(std::string(PENUMBRA_RESOURCE_DIR) + "/scenes/" + sceneName + ".json");
+    ASSERT_TRUE(file.ok()) << file.error().message;
+    ASSERT_TRUE(file->quality.has_value()) << "the demo scene states no budget";
+    const QualityBudget budget = *file->quality;
 
     const auto choice = cheapestWithin(*profile, budget);
     ASSERT_TRUE(choice.has_value()) << "nothing measured meets the budget";

@@ -9,6 +9,7 @@
 #include "app/QualityProfile.h"
 #include "app/SceneLoader.h"
 #include "bench/BenchContext.h"
+#include "bench/BenchReport.h"
 #include "bench/Experiment.h"
 #include "bench/SceneReference.h"
 #include "penumbra/hierarchy/Components.h"
@@ -16,25 +17,11 @@
 #include "reference/ReferenceRenderer.h"
 
 #include <algorithm>
-#include <ctime>
 
 namespace penumbra {
 namespace {
 
 constexpr float kLitThreshold = 0.5f; // a filtered shadow factor at or above it counts as lit
-
-std::vector<uint8_t> litMask(const ImageF& shadowFactor) {
-    std::vector<uint8_t> lit(size_t(shadowFactor.width) * shadowFactor.height);
-    for (size_t i = 0; i < lit.size(); ++i) lit[i] = shadowFactor.rgba[i * 4] >= kLitThreshold ? 1 : 0;
-    return lit;
-}
-
-std::string today() {
-    const std::time_t t = std::time(nullptr);
-    char buf[16];
-    std::strftime(buf, sizeof(buf), "%Y-%m-%d", std::gmtime(&t));
-    return buf;
-}
 
 class QualityExperiment final : public Experiment {
 public:
@@ -77,7 +64,7 @@ public:
         const bool drawn = c.render().renderFrame(view, settings, {.hdr = true});
         settings.debugView = debugView;
         if (!drawn || hdr.rgba.empty()) return Error{"quality: the frame could not be rendered"};
-        const std::vector<uint8_t> gpuLit = litMask(c.render().capturedHdr());
+        const std::vector<uint8_t> gpuLit = metrics::litMask(c.render().capturedHdr(), kLitThreshold);
         if (Status s = updateReference(c, view); !s) return s;
         const metrics::PixelMask& mask = mAovs.hit;
         row.metrics = {{"misclassification", metrics::shadowMisclassification(mAovs.lit, gpuLit, mask)},
@@ -88,7 +75,7 @@ public:
         if (!c.options().saveProfile) return {};
         SceneQualityProfile profile{.device = c.render().deviceName(),
                                     .scene = mLoaded.name,
-                                    .date = today(),
+                                    .date = benchDate(),
                                     .width = c.width(),
                                     .height = c.height()};
         for (const BenchRow& r : rows)
@@ -123,10 +110,7 @@ private:
         mReference = std::make_unique<ReferenceRenderer>(*scene);
         mReferenceHdr = mReference->render(c.width(), c.height());
         mAovs = mReference->renderAovs(c.width(), c.height());
-        mPeak = 0.0;
-        for (size_t i = 0; i < mAovs.hit.size(); ++i)
-            if (mAovs.hit[i])
-                for (size_t k = 0; k < 3; ++k) mPeak = std::max(mPeak, double(mReferenceHdr.rgba[i * 4 + k]));
+        mPeak = metrics::brightestChannel(mReferenceHdr, mAovs.hit);
         return {};
     }
 

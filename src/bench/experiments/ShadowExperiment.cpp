@@ -52,12 +52,6 @@ struct ReferenceKey {
     bool operator==(const ReferenceKey&) const = default;
 };
 
-std::vector<uint8_t> litMask(const ImageF& shadowFactor) {
-    std::vector<uint8_t> lit(size_t(shadowFactor.width) * shadowFactor.height);
-    for (size_t i = 0; i < lit.size(); ++i) lit[i] = shadowFactor.rgba[i * 4] >= kLitThreshold ? 1 : 0;
-    return lit;
-}
-
 class ShadowExperiment final : public Experiment {
 public:
     std::string name() const override { return "shadows"; }
@@ -129,7 +123,7 @@ public:
         const bool drawn = c.render().renderFrame(view, settings, {.hdr = true});
         settings.debugView = int(DebugView::None);
         if (!drawn || hdr.rgba.empty()) return Error{"shadows: the frame could not be rendered"};
-        const std::vector<uint8_t> gpuLit = litMask(c.render().capturedHdr());
+        const std::vector<uint8_t> gpuLit = metrics::litMask(c.render().capturedHdr(), kLitThreshold);
         updateReference(c, view);
         const metrics::PixelMask& mask = mReferenceAovs.hit;
         row.metrics = {{"misclassification", metrics::shadowMisclassification(mReferenceAovs.lit, gpuLit, mask)},
@@ -188,10 +182,7 @@ private:
         mReferenceHdr = mReference->render(key.width, key.height);
         mReferenceAovs = mReference->renderAovs(key.width, key.height);
         // PSNR peak and SSIM dynamic range: the brightest reference channel on a hit pixel.
-        mReferencePeak = 0.0;
-        for (size_t i = 0; i < mReferenceAovs.hit.size(); ++i)
-            if (mReferenceAovs.hit[i])
-                for (size_t k = 0; k < 3; ++k) mReferencePeak = std::max(mReferencePeak, double(mReferenceHdr.rgba[i * 4 + k]));
+        mReferencePeak = metrics::brightestChannel(mReferenceHdr, mReferenceAovs.hit);
     }
 
     std::vector<SceneObject> mObjects;
