@@ -19,8 +19,8 @@ constexpr LightPipeline kPipelines[] = {LightPipeline::Forward, LightPipeline::F
                                         LightPipeline::Clustered};
 
 Image8 solid(uint32_t width, uint32_t height, glm::u8vec4 texel) {
-    Image8 image{width, height, {}};
-    for (uint32_t i = 0; i < width * height; ++i) image.rgba.insert(image.rgba.end(), {texel.r, texel.g, texel.b, texel.a});
+    Image8 image{width, height, std::vector<uint8_t>(size_t(width) * height * 4)};
+    for (size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = texel[int(i % 4)];
     return image;
 }
 
