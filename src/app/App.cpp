@@ -2,7 +2,6 @@
 #include "app/App.h"
 
 #include "app/QualityProfile.h"
-
 #include "app/SceneExtraction.h"
 #include "app/ShutdownSignal.h"
 
