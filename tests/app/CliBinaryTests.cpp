@@ -174,6 +174,8 @@ INSTANTIATE_TEST_SUITE_P(
     Cli, CliBadCommandLine,
     ::testing::Values(
         BadCommandLine{"UnknownFlag", {"--bogus"}, {"--bogus"}},
+        BadCommandLine{"SaveProfileWithoutTheQualityBench", {"--bench", "shadows", "--save-profile"},
+                       {"--save-profile", "--bench quality"}},
         BadCommandLine{"UnknownFlagNearAKnownOne", {"--framse", "3"}, {"--framse", "did you mean --frames"}},
         BadCommandLine{"PositionalArgument", {"default"}, {"'default'"}},
         BadCommandLine{"SizeWithoutHeight", {"--size", "12x"}, {"--size", "'12x'"}},
