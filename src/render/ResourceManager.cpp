@@ -16,6 +16,9 @@
 namespace penumbra {
 namespace {
 
+// materialMaps() sets bit i for texture slot i of materialTextures().
+static_assert(PENUMBRA_MAP_ALBEDO == 1 << 0 && PENUMBRA_MAP_NORMAL == 1 << 1 && PENUMBRA_MAP_METAL_ROUGHNESS == 1 << 2 &&
+              PENUMBRA_MAP_EMISSIVE == 1 << 3);
 
 VkCullModeFlags toVk(CullMode c) {
     switch (c) {
@@ -65,7 +68,7 @@ uint32_t materialMaps(const MaterialDesc& d) {
     uint32_t maps = 0;
     const auto textures = materialTextures(d);
     for (uint32_t i = 0; i < kMaterialTextureSlots; ++i)
-        if (textures[i]) maps |= 1u << i; // PENUMBRA_MAP_ALBEDO, _NORMAL, _METAL_ROUGHNESS, _EMISSIVE
+        if (textures[i]) maps |= 1u << i;
     if (d.blend == BlendMode::Mask) maps |= PENUMBRA_MAP_ALPHA_MASK;
     return maps;
 }
