@@ -15,6 +15,7 @@ layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
+layout(location = 4) in vec3 inShadowCoord;
 layout(location = 0) out vec4 outColor;
 
 // Point and spot lights from the list of this fragment's tile or cluster; every light when there
@@ -45,7 +46,7 @@ void main() {
     vec3 albedo = surface.albedo;
     vec3 n = surface.normal;
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPos);
-    float shadow = shadowFactor(inWorldPos, n);
+    float shadow = shadowFactorAt(inShadowCoord, n);
     vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, surface.specularStrength, surface.shininess, shadow);
     uint evaluated;
     color += localLighting(inWorldPos, n, v, albedo, surface.specularStrength, surface.shininess, evaluated);

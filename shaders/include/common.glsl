@@ -5,18 +5,25 @@
 
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
-layout(set = 0, binding = 2) uniform samplerCube skyCube;
 layout(set = 0, binding = 5) uniform sampler2D shadowMapDepth;
 
 
-// Radiance seen along a world direction: the gradient cubemap, a dusk band along the horizon on
+// The sky's base gradient: zenith blue to a pale horizon, darker ground below. Evaluated per
+// pixel: cheaper than sampling a cubemap of it on lavapipe, and exact.
+vec3 skyGradient(vec3 d) {
+    const vec3 zenith = vec3(0.08, 0.25, 0.75);
+    const vec3 horizon = vec3(0.5, 0.65, 0.9);
+    const vec3 ground = vec3(0.25, 0.23, 0.2);
+    return d.y >= 0.0 ? mix(horizon, zenith, sqrt(d.y)) : mix(horizon, ground, min(1.0, -d.y * 4.0));
+}
+
+// Radiance seen along a world direction: the gradient, a dusk band along the horizon on
 // the sun's side, a glow around the sun and its disc. Terms that depend on the sun alone are
 // computed once a frame on the CPU (FrameUniformsBuilder), not per pixel.
 vec3 skyRadiance(vec3 dir) {
     vec3 d = normalize(dir);
     vec3 sunRadiance = frame.sunColor.rgb * frame.sunDirection.w;
-    // The cubemap has one level: no derivatives needed for an LOD.
-    vec3 sky = textureLod(skyCube, d, 0.0).rgb * frame.skyHorizon.rgb;
+    vec3 sky = skyGradient(d) * frame.skyHorizon.rgb;
     float dusk = frame.skyHorizon.w;
     if (dusk > 0.0) {
         float towardSun = 0.5 + 0.5 * dot(normalize(d.xz + vec2(1e-5)), frame.skySun.xy);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #ifndef PENUMBRA_LIGHTING_GLSL
 #define PENUMBRA_LIGHTING_GLSL
+#include "shadow_coord.glsl"
 
 // Scene-pass options compiled in per pipeline variant (SceneConstants in ResourceManager.h).
 layout(constant_id = 1) const int kPcfRadius = 1;
@@ -29,21 +30,12 @@ float poissonShadow(vec2 uv, float depth) {
 }
 
 // Fraction of the sun reaching a surface point: 1 lit, 0 shadowed. Percentage-closer filtering
-// over a (2r+1)^2 texel footprint with hardware depth comparison.
-// The receiver is biased here rather than with rasterizer depth bias, whose slope term differs
-// between drivers (lavapipe's is orders of magnitude larger): constant + slope-scaled by
-// tan(angle to the sun), both in units of one texel's depth footprint.
-float shadowFactor(vec3 worldPos, vec3 n) {
+// over a (2r+1)^2 texel footprint with hardware depth comparison. p: shadowCoord() of the point,
+// n: its shading normal.
+float shadowFactorAt(vec3 p, vec3 n) {
     if (!kShadows) return 1.0;
     // Faces turned away from the sun get no direct light whatever the map says.
     if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
-    float ndl = clamp(dot(n, frame.sunDirection.xyz), 0.02, 1.0);
-    float tanTheta = min(sqrt(1.0 - ndl * ndl) / ndl, frame.shadowBias.z);
-    float bias = frame.shadowBias.x + frame.shadowBias.y * tanTheta;
-    vec3 offsetPos = worldPos + n * frame.shadowParams.w;
-    vec4 ls = frame.lightViewProj * vec4(offsetPos, 1.0);
-    vec3 p = ls.xyz / ls.w;
-    p.z -= bias;
     vec2 uv = p.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
     const int r = kPcfRadius;
@@ -68,6 +60,10 @@ float shadowFactor(vec3 worldPos, vec3 n) {
         }
     }
     return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+float shadowFactor(vec3 worldPos, vec3 n) {
+    return shadowFactorAt(shadowCoord(worldPos, n), n);
 }
 
 // Debug view: the shadow map itself stretched over the screen (near = dark, far = bright).

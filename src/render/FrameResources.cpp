@@ -7,7 +7,6 @@
 
 #include "interop.h"
 
-#include <glm/gtc/packing.hpp>
 
 #include <string>
 #include <vector>
@@ -21,7 +20,6 @@ constexpr VkShaderStageFlags kAll = kGraphics | VK_SHADER_STAGE_COMPUTE_BIT;
 const std::vector<BindingDesc> kFrameBindings{
     {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAll},
     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
-    {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
     {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
     {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the shadow map's raw depth
@@ -39,28 +37,6 @@ const std::vector<BindingDesc> kComputeBindings{
     {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // G-buffer world positions
 };
 constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write
-constexpr uint32_t kSkyFaceSize = 32;
-
-// Direction through texel (s, t) in [-1, 1] of cube face `face` (Vulkan/GL cube conventions).
-glm::vec3 cubeDirection(uint32_t face, float s, float t) {
-    switch (face) {
-    case 0: return {1.0f, -t, -s};
-    case 1: return {-1.0f, -t, s};
-    case 2: return {s, 1.0f, t};
-    case 3: return {s, -1.0f, -t};
-    case 4: return {s, -t, 1.0f};
-    default: return {-s, -t, -1.0f};
-    }
-}
-
-// The sky's base gradient: zenith blue to a pale horizon, darker ground below.
-glm::vec3 skyGradient(glm::vec3 d) {
-    const glm::vec3 zenith{0.08f, 0.25f, 0.75f};
-    const glm::vec3 horizon{0.5f, 0.65f, 0.9f};
-    const glm::vec3 ground{0.25f, 0.23f, 0.2f};
-    if (d.y >= 0.0f) return glm::mix(horizon, zenith, std::pow(d.y, 0.5f));
-    return glm::mix(horizon, ground, std::min(1.0f, -d.y * 4.0f));
-}
 
 } // namespace
 
@@ -76,7 +52,6 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
     mPostPipelineLayout = createPipelineLayout(device, {mPostLayout},
                                                {sizeof(gpu::PostPush), VK_SHADER_STAGE_FRAGMENT_BIT},
                                                "penumbra.pipelineLayout.post");
-    createSky();
     mPool = createDescriptorPool(device, kFrameBindings, kFramesInFlight, "penumbra.pool.frame");
     mCapture = resources.createBuffer(kCaptureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::Readback,
                                       "penumbra.capture.positions");
@@ -87,7 +62,6 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
                                             MemoryUsage::Upload, n + ".uniforms");
         f.set = allocateSet(device, mPool, mFrameLayout, n + ".set");
         writeUniformBuffer(device, f.set, 0, f.uniforms.buffer, sizeof(gpu::FrameUniforms));
-        writeImage(device, f.set, 2, mSky.view, mSkySampler);
         f.water = resources.createBuffer(sizeof(gpu::WaterUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                          MemoryUsage::Upload, n + ".water");
         writeUniformBuffer(device, f.set, 3, f.water.buffer, sizeof(gpu::WaterUniforms));
@@ -102,8 +76,6 @@ FrameResources::~FrameResources() {
         mResources.destroyNow(f.water);
     }
     mResources.destroyNow(mCapture);
-    mResources.destroyNow(mSky);
-    vkDestroySampler(dev, mSkySampler, nullptr);
     vkDestroyDescriptorPool(dev, mPool, nullptr);
     vkDestroyPipelineLayout(dev, mSceneLayout, nullptr);
     vkDestroyPipelineLayout(dev, mPostPipelineLayout, nullptr);
@@ -114,29 +86,6 @@ FrameResources::~FrameResources() {
     vkDestroyDescriptorSetLayout(dev, mPostLayout, nullptr);
 }
 
-void FrameResources::createSky() {
-    mSky = mResources.createImage({.extent = {kSkyFaceSize, kSkyFaceSize},
-                                   .format = VK_FORMAT_R16G16B16A16_SFLOAT,
-                                   .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                   .cube = true},
-                                  "penumbra.sky.cubemap");
-    std::vector<uint16_t> texels(6 * kSkyFaceSize * kSkyFaceSize * 4);
-    size_t k = 0;
-    for (uint32_t face = 0; face < 6; ++face)
-        for (uint32_t y = 0; y < kSkyFaceSize; ++y)
-            for (uint32_t x = 0; x < kSkyFaceSize; ++x) {
-                const float s = (float(x) + 0.5f) / kSkyFaceSize * 2.0f - 1.0f;
-                const float t = (float(y) + 0.5f) / kSkyFaceSize * 2.0f - 1.0f;
-                const glm::vec3 c = skyGradient(glm::normalize(cubeDirection(face, s, t)));
-                texels[k++] = glm::packHalf1x16(c.r);
-                texels[k++] = glm::packHalf1x16(c.g);
-                texels[k++] = glm::packHalf1x16(c.b);
-                texels[k++] = glm::packHalf1x16(1.0f);
-            }
-    mResources.uploadImage(mSky, texels.data(), texels.size() * sizeof(uint16_t));
-    mSkySampler = createSampler(mDevice, {.filter = VK_FILTER_LINEAR, .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE},
-                                "penumbra.sampler.sky");
-}
 
 std::vector<glm::vec4> FrameResources::capturedPositions(size_t count) const {
     count = std::min<size_t>(count, kCaptureBytes / sizeof(glm::vec4));

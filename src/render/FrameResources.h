@@ -14,7 +14,7 @@ namespace penumbra {
 class VulkanDevice;
 
 // Descriptor layouts, pipeline layouts and the per-frame uniform buffers and frame sets
-// (set 0: FrameUniforms, shadow map, sky cubemap), plus the procedural sky cubemap.
+// (set 0: FrameUniforms, shadow map, water uniforms, lights).
 class FrameResources {
 public:
     FrameResources(VulkanDevice& device, GpuResources& resources);
@@ -46,8 +46,6 @@ private:
         GpuBuffer water;
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
-    void createSky();
-
     VulkanDevice& mDevice;
     GpuResources& mResources;
     VkDescriptorSetLayout mFrameLayout = VK_NULL_HANDLE;
@@ -58,8 +56,6 @@ private:
     VkDescriptorSetLayout mComputeSetLayout = VK_NULL_HANDLE;
     VkPipelineLayout mComputeLayout = VK_NULL_HANDLE;
     VkDescriptorPool mPool = VK_NULL_HANDLE;
-    VkSampler mSkySampler = VK_NULL_HANDLE;
-    GpuImage mSky;
     GpuBuffer mCapture;
     std::array<PerFrame, kFramesInFlight> mFrames;
 };
