@@ -37,7 +37,9 @@ float shadowFactorAt(vec3 p, vec3 n) {
     // Faces turned away from the sun get no direct light whatever the map says.
     if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
     vec2 uv = p.xy * 0.5 + 0.5;
-    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
+    // Beyond the map's far plane nothing casts onto the point. Outside its sides the sampler's
+    // border (depth 1) leaves it lit without a test here.
+    if (p.z > 1.0) return 1.0;
     const int r = kPcfRadius;
     if (r == 0) return texture(shadowMap, vec3(uv, p.z));
     if (r == PENUMBRA_SHADOW_POISSON) return poissonShadow(uv, p.z);
