@@ -60,7 +60,7 @@ private:
     if (!var) return var.error();
 
 Status buildDefault(SceneBuilder& b, LoadedScene& out) {
-    PENUMBRA_TRY(plane, b.mesh(makePlane(24.0f, 24.0f, 4), "ground"));
+    PENUMBRA_TRY(plane, b.mesh(makePlane(24.0f, 24.0f, 1), "ground"));
     PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
     PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 48, 24), "sphere"));
     PENUMBRA_TRY(ground, b.material("ground", {0.4f, 0.4f, 0.36f}, 0.1f, 16.0f));
