@@ -50,7 +50,7 @@ SceneView extractSceneView(HierarchyContext& scene, Entity camera, float aspect,
         haveSun = true;
         view.sunDirection = glm::normalize(glm::vec3(t.world[2])); // +Z axis points toward the sun
         view.sunColor = light.color;
-        view.sunIntensity = light.intensity;
+        view.sunIntensity = light.intensity * sunAboveHorizon(view.sunDirection.y);
     });
     if (!haveSun) view.sunIntensity = 0.0f;
 

@@ -293,7 +293,8 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     mLightStats.lightListCapacity = plan.cells > 0 ? mCellCapacity : 0;
 
     const bool hasCasters = std::any_of(view.draws.begin(), view.draws.end(), [](const DrawItem& d) { return d.castShadows; });
-    const bool shadowsOn = settings.shadow.enabled && hasCasters;
+    // A sun that adds no direct light (set dark, or below the horizon) needs no shadow map.
+    const bool shadowsOn = settings.shadow.enabled && hasCasters && view.sunIntensity > 0.0f;
     const ShadowPass::LightFit light = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
     // Everything below draws the camera-relative view (CameraRelative.h); the shadow map's key
     // stays in world space, so moving the camera does not re-render a static map.

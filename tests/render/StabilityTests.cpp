@@ -115,6 +115,32 @@ TEST_F(Stability, SunBelowTheHorizonLeavesOnlyAmbientLight) {
     EXPECT_LT(brightest, 1.5f) << "a sun disc (radiance ~" << 1.5f * s.sky.sunDiscScale << ") is visible";
 }
 
+// A wall facing a sun just below the horizon: lit while the sun is up, ambient only once it has
+// set (direct light fades with the sun's disc, SceneView::sunAboveHorizon), and with no direct
+// light the shadow map is not rendered at all.
+TEST_F(Stability, SunBelowTheHorizonLightsNoWallAndSkipsTheShadowMap) {
+    addObject(mCube, mMaterial, {0, 1, 0}); // its +Z face looks at the camera
+    RenderSettings s;
+    s.sky.enabled = false;
+    s.shadow.cacheStatic = false;
+    auto wall = [&](float elevationDeg) {
+        aim(sunFrom(0.0f, elevationDeg));
+        const SceneView view = renderOnce(mCamera, s, {.hdr = true});
+        const glm::vec4 clip = view.proj * view.view * glm::vec4(0.0f, 1.0f, 1.0f, 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        return glm::vec3(mRender->capturedHdr().at(uint32_t((ndc.x * 0.5f + 0.5f) * float(mWidth)),
+                                                    uint32_t((ndc.y * 0.5f + 0.5f) * float(mHeight))));
+    };
+    const glm::vec3 ambient = s.sun.ambientColor * s.sun.ambientIntensity * 0.5f; // albedo 0.5
+    const uint64_t before = mRender->stats().shadowRenders;
+    EXPECT_GT(wall(3.0f).r, 2.0f * ambient.r) << "a sun 3 degrees up lights the wall facing it";
+    EXPECT_EQ(mRender->stats().shadowRenders, before + 1);
+    const glm::vec3 set = wall(-4.0f);
+    EXPECT_NEAR(set.r, ambient.r, 1e-3f);
+    EXPECT_NEAR(set.b, ambient.b, 1e-3f);
+    EXPECT_EQ(mRender->stats().shadowRenders, before + 1) << "no direct sunlight, yet the shadow map was rendered";
+}
+
 // Degenerate bounds: a single caster with zero extent (all vertices at one point).
 TEST_F(Stability, ZeroSizeBoundsDoNotBreakTheShadowFit) {
     MeshData point = makeCube(1.0f);

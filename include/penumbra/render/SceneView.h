@@ -28,6 +28,14 @@ struct LocalLight {
     float cosOuter = 0.9f;
 };
 
+// How much of the sun is above the horizon, from the sine of its elevation (the y of the unit
+// direction toward it): 1 from about +1.1 degrees up, 0 from about -2.9 degrees down, smooth
+// between. Direct sunlight and the sky's sun disc both fade with it.
+inline float sunAboveHorizon(float toSunY) {
+    const float t = glm::clamp((toSunY + 0.05f) / 0.07f, 0.0f, 1.0f);
+    return t * t * (3.0f - 2.0f * t);
+}
+
 // What one frame draws, extracted from the HierarchyContext; the renderer keeps no scene state.
 struct SceneView {
     glm::mat4 view{1.0f};
@@ -35,7 +43,7 @@ struct SceneView {
     glm::vec3 cameraPosition{0.0f};
     glm::vec3 sunDirection{0.0f, 1.0f, 0.0f}; // toward the sun
     glm::vec3 sunColor{1.0f};
-    float sunIntensity = 1.0f;
+    float sunIntensity = 1.0f; // direct light, already faded by sunAboveHorizon
     float nearPlane = 0.05f; // of proj
     float farPlane = 500.0f;
     std::vector<DrawItem> draws;
