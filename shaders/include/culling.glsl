@@ -25,21 +25,21 @@ vec3 viewPointAt(vec2 px, float depth) {
 // by a relative margin so rounding never loses a light.
 Cell frustumPiece(vec2 p0, vec2 p1, float z0, float z1) {
     Cell cell;
+    // Corner rays (at view depth 1) counter-clockwise around the rectangle; each side plane holds
+    // two of them, and the piece's eight corners are the rays scaled to z0 and z1. The ray under
+    // a pixel is affine in the pixel for a perspective projection, so the centre ray is their mean.
+    vec3 r[4] = vec3[4](viewPointAt(p0, 1.0), viewPointAt(vec2(p1.x, p0.y), 1.0), viewPointAt(p1, 1.0),
+                        viewPointAt(vec2(p0.x, p1.y), 1.0));
     cell.lo = vec3(1e30);
     cell.hi = vec3(-1e30);
-    for (int i = 0; i < 8; ++i) {
-        vec2 px = vec2((i & 1) != 0 ? p1.x : p0.x, (i & 2) != 0 ? p1.y : p0.y);
-        vec3 q = viewPointAt(px, (i & 4) != 0 ? z1 : z0);
-        cell.lo = min(cell.lo, q);
-        cell.hi = max(cell.hi, q);
+    for (int i = 0; i < 4; ++i) {
+        cell.lo = min(cell.lo, min(r[i] * z0, r[i] * z1));
+        cell.hi = max(cell.hi, max(r[i] * z0, r[i] * z1));
     }
     vec3 margin = 1e-3 * max(abs(cell.lo), abs(cell.hi)) + 1e-4;
     cell.lo -= margin;
     cell.hi += margin;
-    // Corner rays counter-clockwise around the rectangle; each side plane holds two of them.
-    vec3 r[4] = vec3[4](viewPointAt(p0, 1.0), viewPointAt(vec2(p1.x, p0.y), 1.0), viewPointAt(p1, 1.0),
-                        viewPointAt(vec2(p0.x, p1.y), 1.0));
-    vec3 centre = viewPointAt(0.5 * (p0 + p1), 1.0);
+    vec3 centre = 0.25 * (r[0] + r[1] + r[2] + r[3]);
     for (int i = 0; i < 4; ++i) {
         vec3 n = normalize(cross(r[i], r[(i + 1) & 3]));
         cell.planes[i] = dot(n, centre) < 0.0 ? -n : n;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #ifndef PENUMBRA_TILE_BOUNDS_GLSL
 #define PENUMBRA_TILE_BOUNDS_GLSL
+#extension GL_KHR_shader_subgroup_arithmetic : require
 // For 16x16 compute groups over the screen (one group per tile). Needs culling.glsl.
 
 shared uint sMinDepthBits;
@@ -18,9 +19,14 @@ bool tileBounds(float depth, bool inside, out Cell cell) {
         sTileLights = 0u;
     }
     barrier();
-    if (inside && depth < 1.0) {
-        atomicMin(sMinDepthBits, floatBitsToUint(depth));
-        atomicMax(sMaxDepthBits, floatBitsToUint(depth));
+    // Reduced within each subgroup first: one shared atomic per subgroup instead of one per
+    // invocation (on lavapipe the per-invocation atomics were a third of the culling pass).
+    bool drawn = inside && depth < 1.0;
+    float nearest = subgroupMin(drawn ? depth : uintBitsToFloat(0x7f800000u));
+    float farthest = subgroupMax(drawn ? depth : 0.0);
+    if (subgroupElect()) {
+        atomicMin(sMinDepthBits, floatBitsToUint(nearest));
+        atomicMax(sMaxDepthBits, floatBitsToUint(farthest));
     }
     barrier();
     if (sMinDepthBits > sMaxDepthBits) return false;

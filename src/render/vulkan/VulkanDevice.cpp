@@ -67,6 +67,14 @@ bool deviceSuitable(VkPhysicalDevice pd, bool needSwapchain) {
     VkPhysicalDeviceProperties p;
     vkGetPhysicalDeviceProperties(pd, &p);
     if (p.apiVersion < VK_API_VERSION_1_3) return false;
+    // The light-culling passes reduce tile depth bounds with subgroup arithmetic in compute.
+    VkPhysicalDeviceSubgroupProperties subgroups{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 p2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &subgroups};
+    vkGetPhysicalDeviceProperties2(pd, &p2);
+    constexpr VkSubgroupFeatureFlags kSubgroupOps = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+    if (!(subgroups.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+        (subgroups.supportedOperations & kSubgroupOps) != kSubgroupOps)
+        return false;
     VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13};
     vkGetPhysicalDeviceFeatures2(pd, &f2);
@@ -192,7 +200,8 @@ Status VulkanDevice::pickPhysicalDevice(const DeviceConfig& config) {
     if (candidates.empty()) {
         if (!config.deviceSubstring.empty())
             return Error{"--device: no Vulkan 1.3 device matches '" + config.deviceSubstring + "' (devices: " + names + ")"};
-        return Error{"no device supports Vulkan 1.3 with dynamic rendering (devices: " + names + ")"};
+        return Error{"no device supports Vulkan 1.3 with dynamic rendering, synchronization2, maintenance4 and "
+                     "subgroup arithmetic in compute shaders (devices: " + names + ")"};
     }
     std::stable_sort(candidates.begin(), candidates.end(), [](VkPhysicalDevice a, VkPhysicalDevice b) {
         VkPhysicalDeviceProperties pa, pb;
