@@ -24,19 +24,18 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
     evaluated = 0u;
     vec3 sum = vec3(0.0);
     if (kLightMode == PENUMBRA_LIGHTS_NONE) return sum;
-    if (kLightMode == PENUMBRA_LIGHTS_TILES || kLightMode == PENUMBRA_LIGHTS_CLUSTERS) {
-        uint cell = kLightMode == PENUMBRA_LIGHTS_TILES ? tileCell(gl_FragCoord.xy) : clusterCell(gl_FragCoord.xy, viewDepth(p));
-        uint count = grid[cell];
-        if (count <= cellCapacity()) {
-            for (uint k = 0u; k < count; ++k)
-                sum += evalLocalLight(lights[cellLight(cell, k)], p, n, v, albedo, specStrength, shininess);
-            evaluated = count;
-            return sum;
-        }
+    if (kLightMode == PENUMBRA_LIGHTS_ALL) {
+        evaluated = lightCount();
+        for (uint i = 0u; i < evaluated; ++i) sum += evalLocalLight(lights[i], p, n, v, albedo, specStrength, shininess);
+        return sum;
     }
-    uint count = lightCount();
-    for (uint i = 0u; i < count; ++i) sum += evalLocalLight(lights[i], p, n, v, albedo, specStrength, shininess);
-    evaluated = count;
+    uint cell = kLightMode == PENUMBRA_LIGHTS_TILES ? tileCell(gl_FragCoord.xy) : clusterCell(gl_FragCoord.xy, viewDepth(p));
+    // One loop for both cases: lavapipe runs a loop's first iteration even where no invocation
+    // enters it, so a second loop for the overflow case cost as much as one more light everywhere.
+    bool overflowed = grid[cell] > cellCapacity();
+    evaluated = overflowed ? lightCount() : grid[cell];
+    for (uint k = 0u; k < evaluated; ++k)
+        sum += evalLocalLight(lights[overflowed ? k : cellLight(cell, k)], p, n, v, albedo, specStrength, shininess);
     return sum;
 }
 

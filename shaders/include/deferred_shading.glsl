@@ -27,14 +27,12 @@ vec4 shadeDeferred(ivec2 px) {
     float shadow = shadowFactor(p, n);
     vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, g1.z, shadow);
     uint cell = tileCell(fragCoord);
-    uint count = grid[cell];
-    uint evaluated = count;
-    if (count <= cellCapacity()) {
-        for (uint k = 0u; k < count; ++k) color += evalLocalLight(lights[cellLight(cell, k)], p, n, v, albedo, g0.a, g1.z);
-    } else {
-        evaluated = lightCount();
-        for (uint i = 0u; i < evaluated; ++i) color += evalLocalLight(lights[i], p, n, v, albedo, g0.a, g1.z);
-    }
+    // One loop for both cases: lavapipe runs a loop's first iteration even where no invocation
+    // enters it, so a second loop for the overflow case cost as much as one more light everywhere.
+    bool overflowed = grid[cell] > cellCapacity();
+    uint evaluated = overflowed ? lightCount() : grid[cell];
+    for (uint k = 0u; k < evaluated; ++k)
+        color += evalLocalLight(lights[overflowed ? k : cellLight(cell, k)], p, n, v, albedo, g0.a, g1.z);
     color += albedo * g1.w;
     if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 
