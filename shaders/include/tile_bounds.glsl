@@ -8,11 +8,11 @@ shared uint sMinDepthBits;
 shared uint sMaxDepthBits;
 shared uint sTileLights;
 
-// Every invocation of the group must call this with its pixel's depth (1 = nothing drawn) and
-// `inside` false for pixels off the screen. Returns false when no pixel of the tile holds
-// geometry; otherwise the tile's frustum piece between its nearest and farthest depth. Also zeroes
-// sTileLights.
-bool tileBounds(float depth, bool inside, out Cell cell) {
+// Every invocation of the group must call this with the nearest and farthest depth of the pixels
+// it read that hold geometry (+inf and 0 when none do). Returns false when no pixel of the tile
+// holds geometry; otherwise the tile's frustum piece between its nearest and farthest depth. Also
+// zeroes sTileLights.
+bool tileBounds(float nearestDepth, float farthestDepth, out Cell cell) {
     if (gl_LocalInvocationIndex == 0u) {
         sMinDepthBits = 0x7f800000u; // +inf: depths are non-negative, so their bits order as floats
         sMaxDepthBits = 0u;
@@ -21,9 +21,8 @@ bool tileBounds(float depth, bool inside, out Cell cell) {
     barrier();
     // Reduced within each subgroup first: one shared atomic per subgroup instead of one per
     // invocation (on lavapipe the per-invocation atomics were a third of the culling pass).
-    bool drawn = inside && depth < 1.0;
-    float nearest = subgroupMin(drawn ? depth : uintBitsToFloat(0x7f800000u));
-    float farthest = subgroupMax(drawn ? depth : 0.0);
+    float nearest = subgroupMin(nearestDepth);
+    float farthest = subgroupMax(farthestDepth);
     if (subgroupElect()) {
         atomicMin(sMinDepthBits, floatBitsToUint(nearest));
         atomicMax(sMaxDepthBits, floatBitsToUint(farthest));
