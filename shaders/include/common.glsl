@@ -7,7 +7,6 @@ layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = 5) uniform sampler2D shadowMapDepth;
 
-
 // The sky's base gradient: zenith blue to a pale horizon, darker ground below. Evaluated per
 // pixel: cheaper than sampling a cubemap of it on lavapipe, and exact.
 vec3 skyGradient(vec3 d) {

@@ -2,7 +2,7 @@
 #ifndef PENUMBRA_TILE_BOUNDS_GLSL
 #define PENUMBRA_TILE_BOUNDS_GLSL
 #extension GL_KHR_shader_subgroup_arithmetic : require
-// For 16x16 compute groups over the screen (one group per tile). Needs culling.glsl.
+// For compute groups of one per 16x16 screen tile (any group size). Needs culling.glsl.
 
 shared uint sMinDepthBits;
 shared uint sMaxDepthBits;
