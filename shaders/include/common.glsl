@@ -30,13 +30,11 @@ vec3 skyRadiance(vec3 dir) {
         float h2 = h * h;
         sky += dusk * sunRadiance * (0.5 * h2 * h2 * h2) * (towardSun * towardSun);
     }
-    float sunVisible = frame.skySun.z;
-    if (sunVisible > 0.0) {
-        float c = dot(d, frame.sunDirection.xyz);
-        float glow = c > 0.0 ? frame.skyParams.z * pow(c, frame.skyParams.w) : 0.0;
-        float disc = smoothstep(frame.skyParams.x - 0.00002, frame.skyParams.x + 0.00002, c);
-        sky += sunVisible * sunRadiance * (glow * 0.05 + disc * frame.skyParams.y);
-    }
+    // sunRadiance already fades as the sun sets (SceneView::sunIntensity), the disc and glow with it.
+    float c = dot(d, frame.sunDirection.xyz);
+    float glow = c > 0.0 ? frame.skyParams.z * pow(c, frame.skyParams.w) : 0.0;
+    float disc = smoothstep(frame.skyParams.x - 0.00002, frame.skyParams.x + 0.00002, c);
+    sky += sunRadiance * (glow * 0.05 + disc * frame.skyParams.y);
     return sky;
 }
 #endif

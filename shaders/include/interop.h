@@ -65,7 +65,7 @@ struct FrameUniforms {
     vec4 shadowBias;      // x = constant bias, y = slope-scaled bias (both light-space depth), z = max slope factor
     vec4 skyParams;       // x = cos(sun disc angular radius), y = disc radiance scale, z = glow strength, w = glow exponent
     vec4 skyHorizon;      // rgb horizon colour scale times the dusk darkening, w = dusk band strength (0 when the sun is high)
-    vec4 skySun;          // xy = unit xz direction of the sun, z = sun visibility over the horizon (0..1), w unused
+    vec4 skySun;          // xy = unit xz direction of the sun, zw unused
     ivec4 debug;          // x = debug view, y/z = target width/height in pixels
     mat4 invProj;
     ivec4 lightInfo;      // x = point/spot light count, y/z = light grid cells in x/y, w = list capacity per cell

@@ -45,14 +45,14 @@ gpu::FrameUniforms makeFrameUniforms(const SceneView& view, const RenderSettings
                    s.sky.glowExponent};
     // The sky darkens as the sun sinks, and a band of the sun's colour rises along the horizon on
     // its side; both vanish once the sun is higher than ~17 degrees. Everything the sun adds
-    // fades as it crosses the horizon: its intensity arrives faded (SceneView::sunIntensity), the
-    // disc and glow fade here too. (skyRadiance in common.glsl)
+    // fades as it crosses the horizon: its intensity arrives faded (SceneView::sunIntensity).
+    // (skyRadiance in common.glsl)
     const glm::vec3 sun = glm::vec3(u.sunDirection);
     const float darkening = glm::mix(0.1f, 1.0f, glm::smoothstep(-0.1f, 0.45f, sun.y));
     const float dusk = 1.0f - glm::smoothstep(0.0f, 0.3f, sun.y);
     u.skyHorizon = {darkening, darkening, darkening, dusk};
     const glm::vec2 sunXz = glm::normalize(glm::vec2(sun.x, sun.z) + glm::vec2(1e-5f));
-    u.skySun = {sunXz.x, sunXz.y, sunAboveHorizon(sun.y), 0.0f};
+    u.skySun = {sunXz.x, sunXz.y, 0.0f, 0.0f};
     u.debug = {s.debugView, int(extent.width), int(extent.height), 0};
     u.invProj = glm::inverse(view.proj);
     u.lightInfo = {int(view.lights.size()), int(plan.cellsX), int(plan.cellsY), int(cellCapacity)};
