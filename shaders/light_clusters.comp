@@ -27,7 +27,7 @@ void main() {
     uint cell = (c.z * uint(PENUMBRA_CLUSTERS_Y) + c.y) * uint(PENUMBRA_CLUSTERS_X) + c.x;
     uint base = uint(frame.gridInfo.x) + cell * cellCapacity();
     for (uint i = gl_LocalInvocationIndex; i < lightCount(); i += 64u) {
-        if (!lightTouchesCell(lights[i], cluster)) continue;
+        if (!lightTouchesCell(fetchLight(i), cluster)) continue;
         uint k = atomicAdd(sClusterLights, 1u);
         if (k < cellCapacity()) grid[base + k] = i;
     }

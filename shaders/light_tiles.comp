@@ -31,7 +31,7 @@ void main() {
     uint base = uint(frame.gridInfo.x) + cell * cellCapacity();
     if (covered) {
         for (uint i = gl_LocalInvocationIndex; i < lightCount(); i += kSide * kSide) {
-            if (!lightTouchesCell(lights[i], tile)) continue;
+            if (!lightTouchesCell(fetchLight(i), tile)) continue;
             uint k = atomicAdd(sTileLights, 1u);
             if (k < cellCapacity()) grid[base + k] = i;
         }

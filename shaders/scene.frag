@@ -26,16 +26,17 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
     if (kLightMode == PENUMBRA_LIGHTS_NONE) return sum;
     if (kLightMode == PENUMBRA_LIGHTS_ALL) {
         evaluated = lightCount();
-        for (uint i = 0u; i < evaluated; ++i) sum += evalLocalLight(lights[i], p, n, v, albedo, specStrength, shininess);
+        for (uint i = 0u; i < evaluated; ++i) sum += evalLocalLight(fetchLight(i), p, n, v, albedo, specStrength, shininess);
         return sum;
     }
     uint cell = kLightMode == PENUMBRA_LIGHTS_TILES ? tileCell(gl_FragCoord.xy) : clusterCell(gl_FragCoord.xy, viewDepth(p));
     // One loop for both cases: lavapipe runs a loop's first iteration even where no invocation
     // enters it, so a second loop for the overflow case cost as much as one more light everywhere.
-    bool overflowed = grid[cell] > cellCapacity();
-    evaluated = overflowed ? lightCount() : grid[cell];
+    uint listed = cellLightCount(cell);
+    bool overflowed = listed > cellCapacity();
+    evaluated = overflowed ? lightCount() : listed;
     for (uint k = 0u; k < evaluated; ++k)
-        sum += evalLocalLight(lights[overflowed ? k : cellLight(cell, k)], p, n, v, albedo, specStrength, shininess);
+        sum += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, specStrength, shininess);
     return sum;
 }
 
@@ -61,7 +62,7 @@ void main() {
     else if (view == PENUMBRA_DEBUG_LIGHT_COUNT) {
         uint reaching = 0u;
         if (kLightMode == PENUMBRA_LIGHTS_ALL || kLightMode == PENUMBRA_LIGHTS_NONE) {
-            for (uint i = 0u; i < lightCount(); ++i) reaching += lightReaches(lights[i], inWorldPos) ? 1u : 0u;
+            for (uint i = 0u; i < lightCount(); ++i) reaching += lightReaches(fetchLight(i), inWorldPos) ? 1u : 0u;
         } else {
             reaching = evaluated;
         }

@@ -29,10 +29,11 @@ vec4 shadeDeferred(ivec2 px) {
     uint cell = tileCell(fragCoord);
     // One loop for both cases: lavapipe runs a loop's first iteration even where no invocation
     // enters it, so a second loop for the overflow case cost as much as one more light everywhere.
-    bool overflowed = grid[cell] > cellCapacity();
-    uint evaluated = overflowed ? lightCount() : grid[cell];
+    uint listed = cellLightCount(cell);
+    bool overflowed = listed > cellCapacity();
+    uint evaluated = overflowed ? lightCount() : listed;
     for (uint k = 0u; k < evaluated; ++k)
-        color += evalLocalLight(lights[overflowed ? k : cellLight(cell, k)], p, n, v, albedo, g0.a, g1.z);
+        color += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, g0.a, g1.z);
     color += albedo * g1.w;
     if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 

@@ -4,16 +4,16 @@
 // Point and spot lights, their light grid and the one lighting function every pipeline uses.
 // Needs common.glsl (frame). Define PENUMBRA_WRITES_GRID before including to write the grid.
 
+// Lights and grid are read as texels: lavapipe (22.3) fetches texels with vector gathers but
+// storage-buffer words one invocation at a time, with a branch each (twice the cost of a light).
+// A light is four RGBA32F texels, the members of GpuLight in order.
+layout(set = 0, binding = 6) uniform samplerBuffer lightTexels;
+// The grid: [0 .. cells) = how many lights touch each cell (the true count, also when over
+// capacity); then `capacity` light indices per cell. The cull passes write it as a storage buffer.
+layout(set = 0, binding = 9) uniform usamplerBuffer gridTexels;
 #ifdef PENUMBRA_WRITES_GRID
-#define PENUMBRA_GRID_ACCESS
-#else
-#define PENUMBRA_GRID_ACCESS readonly
+layout(std430, set = 0, binding = 7) writeonly buffer LightGrid { uint grid[]; };
 #endif
-
-layout(std430, set = 0, binding = 6) readonly buffer Lights { GpuLight lights[]; };
-// grid[0 .. cells) = how many lights touch each cell (the true count, also when over capacity);
-// then `capacity` light indices per cell.
-layout(std430, set = 0, binding = 7) PENUMBRA_GRID_ACCESS buffer LightGrid { uint grid[]; };
 layout(std430, set = 0, binding = 8) buffer LightCounters {
     uint overflowCells; // cells whose list did not fit (they fall back to every light)
     uint maxCellCount;
@@ -24,7 +24,18 @@ layout(std430, set = 0, binding = 8) buffer LightCounters {
 
 uint lightCount() { return uint(frame.lightInfo.x); }
 uint cellCapacity() { return uint(frame.lightInfo.w); }
-uint cellLight(uint cell, uint k) { return grid[uint(frame.gridInfo.x) + cell * cellCapacity() + k]; }
+uint cellLightCount(uint cell) { return texelFetch(gridTexels, int(cell)).r; }
+uint cellLight(uint cell, uint k) { return texelFetch(gridTexels, int(uint(frame.gridInfo.x) + cell * cellCapacity() + k)).r; }
+
+GpuLight fetchLight(uint i) {
+    int t = int(i) * 4;
+    GpuLight light;
+    light.positionRange = texelFetch(lightTexels, t);
+    light.color = texelFetch(lightTexels, t + 1);
+    light.direction = texelFetch(lightTexels, t + 2);
+    light.viewBounds = texelFetch(lightTexels, t + 3);
+    return light;
+}
 
 // Radiance reflected toward v by one light, Blinn-Phong as the sun's: the windowed inverse-square
 // falloff clamp(1 - (d/range)^4, 0, 1)^2 / (d^2 + 1), exactly zero at and beyond the range (so

@@ -23,9 +23,13 @@ const std::vector<BindingDesc> kFrameBindings{
     {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
     {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the shadow map's raw depth
-    {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // point and spot lights
-    {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // light grid
-    {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},          // light counters
+    // Lights and grid are read as texels (lavapipe fetches texels with vector gathers, storage
+    // buffer words one invocation at a time, with a branch each); the cull passes write the grid
+    // as a storage buffer.
+    {6, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kShading}, // point and spot lights
+    {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},       // light grid (written)
+    {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},       // light counters
+    {9, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kShading}, // light grid (read)
 };
 // Set 1 of the light compute passes: scene depth, the G-buffer targets, the HDR target.
 // (deferred.frag reads the first three too).

@@ -71,10 +71,11 @@ void LightBuffers::allocateLights(uint32_t index, uint32_t capacity) {
     const VkDeviceSize bytes = VkDeviceSize(capacity) * sizeof(gpu::GpuLight);
     const std::string n = "penumbra.lights" + std::to_string(index);
     f.staging = mResources.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload, n + ".staging");
-    f.lights = mResources.createBuffer(bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    f.lights = mResources.createBuffer(bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                        MemoryUsage::GpuOnly, n);
+    mResources.createTexelView(f.lights, VK_FORMAT_R32G32B32A32_SFLOAT, n + ".texels");
     f.capacity = capacity;
-    writeStorageBuffer(mDevice, mFrame.frameSet(index), 6, f.lights.buffer, bytes);
+    writeUniformTexelBuffer(mDevice, mFrame.frameSet(index), 6, f.lights.texelView);
 }
 
 LightCounterValues LightBuffers::counters(uint32_t index) const {
@@ -96,7 +97,7 @@ void LightBuffers::record(VkCommandBuffer cmd, uint32_t index, const std::vector
     }
     // Earlier frames' shader reads of the counters and lights come before this frame's writes.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                  VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                   VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdFillBuffer(cmd, f.counters.buffer, 0, kCounterWords * 4, 0);
     if (!lights.empty()) {
@@ -107,7 +108,7 @@ void LightBuffers::record(VkCommandBuffer cmd, uint32_t index, const std::vector
     }
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                  VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 
 void LightBuffers::recordHostRead(VkCommandBuffer cmd) {
@@ -122,14 +123,18 @@ bool LightBuffers::gridTooSmall(uint32_t cells, uint32_t capacity) const {
 void LightBuffers::resizeGrid(uint32_t cells, uint32_t capacity) {
     mResources.destroyNow(mGrid);
     mGridWords = uint64_t(cells) * (1ull + capacity);
-    mGrid = mResources.createBuffer(mGridWords * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::GpuOnly,
-                                    "penumbra.lights.grid");
-    for (uint32_t i = 0; i < kFramesInFlight; ++i) writeStorageBuffer(mDevice, mFrame.frameSet(i), 7, mGrid.buffer, mGridWords * 4);
+    mGrid = mResources.createBuffer(mGridWords * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                    MemoryUsage::GpuOnly, "penumbra.lights.grid");
+    mResources.createTexelView(mGrid, VK_FORMAT_R32_UINT, "penumbra.lights.grid.texels");
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) {
+        writeStorageBuffer(mDevice, mFrame.frameSet(i), 7, mGrid.buffer, mGridWords * 4);
+        writeUniformTexelBuffer(mDevice, mFrame.frameSet(i), 9, mGrid.texelView);
+    }
 }
 
 void LightBuffers::recordGridReuse(VkCommandBuffer cmd) {
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 

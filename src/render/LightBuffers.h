@@ -23,7 +23,7 @@ struct LightCounterValues {
 // or for a spot the smallest sphere around its cone (axis length = range, half-angle = outer).
 glm::vec4 lightBoundingSphere(const LocalLight& light);
 
-// Point and spot lights on the GPU (bindings 6-8 of every frame set): a device-local copy per
+// Point and spot lights on the GPU (bindings 6-9 of every frame set): a device-local copy per
 // frame in flight, uploaded through a staging buffer; one light grid (per-cell counts and index
 // lists) the cull passes rewrite each frame; and per-frame counters read back by the host.
 class LightBuffers {

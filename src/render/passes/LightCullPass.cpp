@@ -26,7 +26,7 @@ void LightCullPass::dispatch(VkCommandBuffer cmd, uint32_t pipeline, VkDescripto
     vkCmdDispatch(cmd, x, y, z);
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                  VK_ACCESS_2_SHADER_READ_BIT);
 }
 
 void LightCullPass::recordTiles(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneTargets& targets,

@@ -14,6 +14,7 @@ bool isDepthFormat(VkFormat format) {
 
 void Graveyard::flush(VkDevice device, MemoryAllocator& allocator) {
     for (GpuBuffer& b : buffers) {
+        if (b.texelView) vkDestroyBufferView(device, b.texelView, nullptr);
         vkDestroyBuffer(device, b.buffer, nullptr);
         allocator.free(b.alloc);
     }
@@ -65,6 +66,16 @@ GpuBuffer GpuResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage
     return out;
 }
 
+void GpuResources::createTexelView(GpuBuffer& buffer, VkFormat format, const std::string& name) {
+    const VkBufferViewCreateInfo ci{.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
+                                    .buffer = buffer.buffer,
+                                    .format = format,
+                                    .offset = 0,
+                                    .range = VK_WHOLE_SIZE};
+    VK_CHECK(vkCreateBufferView(mDevice.device(), &ci, nullptr, &buffer.texelView));
+    mDevice.setName(buffer.texelView, VK_OBJECT_TYPE_BUFFER_VIEW, name);
+}
+
 GpuImage GpuResources::createImage(const ImageDesc& desc, const std::string& name) {
     GpuImage out;
     out.desc = desc;
@@ -99,6 +110,7 @@ GpuImage GpuResources::createImage(const ImageDesc& desc, const std::string& nam
 
 void GpuResources::destroyNow(GpuBuffer& b) {
     if (!b.buffer) return;
+    if (b.texelView) vkDestroyBufferView(mDevice.device(), b.texelView, nullptr);
     vkDestroyBuffer(mDevice.device(), b.buffer, nullptr);
     mAllocator.free(b.alloc);
     b = GpuBuffer{};

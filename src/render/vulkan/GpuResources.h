@@ -14,6 +14,7 @@ struct GpuBuffer {
     VkBuffer buffer = VK_NULL_HANDLE;
     Allocation alloc;
     VkDeviceSize size = 0;
+    VkBufferView texelView = VK_NULL_HANDLE; // whole-buffer texel view, when made (destroyed with the buffer)
     void* mapped() const { return alloc.mapped; }
 };
 
@@ -57,6 +58,8 @@ public:
 
     GpuBuffer createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory, const std::string& name);
     GpuImage createImage(const ImageDesc& desc, const std::string& name);
+    // Gives `buffer` (made with a texel-buffer usage) a view of all of it as `format` texels.
+    void createTexelView(GpuBuffer& buffer, VkFormat format, const std::string& name);
     void destroyNow(GpuBuffer& buffer);
     void destroyNow(GpuImage& image);
 

@@ -247,6 +247,16 @@ void writeUniformBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t bind
     writeBuffer(device, set, binding, buffer, size, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
 }
 
+void writeUniformTexelBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBufferView view) {
+    const VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                 .dstSet = set,
+                                 .dstBinding = binding,
+                                 .descriptorCount = 1,
+                                 .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                                 .pTexelBufferView = &view};
+    vkUpdateDescriptorSets(device.device(), 1, &w, 0, nullptr);
+}
+
 void writeStorageBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
                         VkDeviceSize size) {
     writeBuffer(device, set, binding, buffer, size, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);

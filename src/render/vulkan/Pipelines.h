@@ -64,6 +64,7 @@ void writeImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkI
 void writeStorageBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
                         VkDeviceSize size);
 void writeStorageImage(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkImageView view);
+void writeUniformTexelBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBufferView view);
 void writeUniformBuffer(VulkanDevice& device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
                         VkDeviceSize size);
 
