@@ -24,9 +24,13 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
     evaluated = 0u;
     vec3 sum = vec3(0.0);
     if (kLightMode == PENUMBRA_LIGHTS_NONE) return sum;
+    // Loops test at the end (see deferred_shading.glsl).
     if (kLightMode == PENUMBRA_LIGHTS_ALL) {
         evaluated = lightCount();
-        for (uint i = 0u; i < evaluated; ++i) sum += evalLocalLight(fetchLight(i), p, n, v, albedo, specStrength, shininess);
+        uint i = 0u;
+        if (evaluated > 0u) do {
+            sum += evalLocalLight(fetchLight(i), p, n, v, albedo, specStrength, shininess);
+        } while (++i < evaluated);
         return sum;
     }
     uint cell = kLightMode == PENUMBRA_LIGHTS_TILES ? tileCell(gl_FragCoord.xy) : clusterCell(gl_FragCoord.xy, viewDepth(p));
@@ -35,8 +39,10 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
     uint listed = cellLightCount(cell);
     bool overflowed = listed > cellCapacity();
     evaluated = overflowed ? lightCount() : listed;
-    for (uint k = 0u; k < evaluated; ++k)
+    uint k = 0u;
+    if (evaluated > 0u) do {
         sum += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, specStrength, shininess);
+    } while (++k < evaluated);
     return sum;
 }
 

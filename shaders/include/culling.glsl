@@ -49,8 +49,7 @@ Cell frustumPiece(vec2 p0, vec2 p1, float z0, float z1) {
 
 // Whether the light's bounding sphere touches the cell (view space).
 bool lightTouchesCell(GpuLight light, Cell cell) {
-    float range = light.positionRange.w;
-    if (!(range > 0.0)) return false;
+    if (!(light.viewBounds.w > 0.0)) return false;
     // Computed on the CPU once a frame (LightBuffers): a point light's range sphere, a spot's
     // sphere around its cone.
     vec3 c = light.viewBounds.xyz;

@@ -7,6 +7,8 @@
 // gbuffer.glsl.
 
 layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
+// PENUMBRA_LIGHTS_TILES: the Forward+ tile lists; ALL: every light, no lists (few lights).
+layout(constant_id = 4) const int kLightMode = PENUMBRA_LIGHTS_TILES;
 layout(constant_id = 5) const bool kCountLights = false;
 layout(set = 1, binding = 0) uniform sampler2D sceneDepth;
 layout(set = 1, binding = 1) uniform sampler2D gbufferAlbedo;
@@ -26,14 +28,19 @@ vec4 shadeDeferred(ivec2 px) {
     vec3 v = normalize(frame.cameraPosition.xyz - p);
     float shadow = shadowFactor(p, n);
     vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, g1.z, shadow);
-    uint cell = tileCell(fragCoord);
-    // One loop for both cases: lavapipe runs a loop's first iteration even where no invocation
-    // enters it, so a second loop for the overflow case cost as much as one more light everywhere.
-    uint listed = cellLightCount(cell);
-    bool overflowed = listed > cellCapacity();
-    uint evaluated = overflowed ? lightCount() : listed;
-    for (uint k = 0u; k < evaluated; ++k)
+    // One loop for a list and its overflow (every light): lavapipe runs a loop's first iteration
+    // even where no invocation enters it, so a second loop cost as much as one more light. The
+    // test is at the end because lavapipe also runs the body of the iteration in which every
+    // invocation leaves a loop that tests first.
+    bool tiled = kLightMode == PENUMBRA_LIGHTS_TILES;
+    uint cell = tiled ? tileCell(fragCoord) : 0u;
+    uint listed = tiled ? cellLightCount(cell) : 0u;
+    bool overflowed = !tiled || listed > cellCapacity();
+    uint evaluated = kLightMode == PENUMBRA_LIGHTS_NONE ? 0u : overflowed ? lightCount() : listed;
+    uint k = 0u;
+    if (evaluated > 0u) do {
         color += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, g0.a, g1.z);
+    } while (++k < evaluated);
     color += albedo * g1.w;
     if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 

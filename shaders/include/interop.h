@@ -76,12 +76,15 @@ struct FrameUniforms {
     vec4 worldOrigin;     // xyz = world position of the origin of what is drawn (the camera: every position above is camera-relative)
 };
 
-// A point or spot light in world space.
+// A point or spot light in world space, with what its shading needs precomputed (LightBuffers).
+// The spot factor is smoothstep's argument clamp(dot(direction, -l) * color.w + direction.w, 0, 1):
+// (c - cosOuter) / (cosInner - cosOuter) for a spot, a steep step at cosOuter for a spot with
+// cosInner <= cosOuter, and 1 (scale 0, offset 1) for a point light.
 struct GpuLight {
-    vec4 positionRange;   // xyz position, w = range (no light at or beyond it; <= 0: none at all)
-    vec4 color;           // rgb radiance scale (colour * intensity), w = cos(outer cone angle); < -1: point light
-    vec4 direction;       // xyz unit cone axis (spot), w = cos(inner cone angle)
-    vec4 viewBounds;      // view-space bounding sphere of what it reaches (xyz centre, w radius), for culling
+    vec4 positionInvRange2; // xyz position, w = 1 / range^2 (no light at or beyond the range)
+    vec4 color;             // rgb radiance scale (colour * intensity; 0 for a light of range <= 0), w = spot scale
+    vec4 direction;         // xyz unit cone axis, w = spot offset
+    vec4 viewBounds;        // view-space bounding sphere of what it reaches (xyz centre, w radius; <= 0: nothing), for culling
 };
 
 #define PENUMBRA_MAX_WAVES 64

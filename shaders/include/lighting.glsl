@@ -6,6 +6,9 @@
 // Scene-pass options compiled in per pipeline variant (SceneConstants in ResourceManager.h).
 layout(constant_id = 1) const int kPcfRadius = 1;
 layout(constant_id = 2) const bool kShadows = true;
+// False when the sun adds no direct light (dark, or below the horizon): its term is then exactly
+// zero, and lavapipe would still pay for it on every pixel.
+layout(constant_id = 6) const bool kSunLit = true;
 
 #define PENUMBRA_SHADOW_POISSON 4
 
@@ -77,6 +80,7 @@ vec3 shadowMapDebug(vec2 fragCoord) {
 // Blinn-Phong: ambient + shadowed sun (diffuse + specular). l points toward the sun, v toward
 // the viewer; all vectors unit length.
 vec3 blinnPhong(vec3 n, vec3 l, vec3 v, vec3 albedo, float specularStrength, float shininess, float shadow) {
+    if (!kSunLit) return frame.ambientColor.rgb * albedo;
     vec3 h = normalize(l + v);
     float ndl = max(dot(n, l), 0.0);
     float spec = ndl > 0.0 ? specularStrength * pow(max(dot(n, h), 0.0), shininess) : 0.0;

@@ -30,7 +30,7 @@ uint cellLight(uint cell, uint k) { return texelFetch(gridTexels, int(uint(frame
 GpuLight fetchLight(uint i) {
     int t = int(i) * 4;
     GpuLight light;
-    light.positionRange = texelFetch(lightTexels, t);
+    light.positionInvRange2 = texelFetch(lightTexels, t);
     light.color = texelFetch(lightTexels, t + 1);
     light.direction = texelFetch(lightTexels, t + 2);
     light.viewBounds = texelFetch(lightTexels, t + 3);
@@ -40,37 +40,26 @@ GpuLight fetchLight(uint i) {
 // Radiance reflected toward v by one light, Blinn-Phong as the sun's: the windowed inverse-square
 // falloff clamp(1 - (d/range)^4, 0, 1)^2 / (d^2 + 1), exactly zero at and beyond the range (so
 // culling by range changes nothing), and for spots smoothstep(cosOuter, cosInner, cos angle).
+// Written without divisions or branches but one: lavapipe evaluates every path for every pixel,
+// and this runs once per light and pixel.
 vec3 evalLocalLight(GpuLight light, vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, float shininess) {
-    float range = light.positionRange.w;
-    vec3 toLight = light.positionRange.xyz - p;
+    vec3 toLight = light.positionInvRange2.xyz - p;
     float d2 = dot(toLight, toLight);
-    if (!(range > 0.0) || d2 >= range * range || d2 <= 0.0) return vec3(0.0);
-    float d = sqrt(d2);
-    vec3 l = toLight / d;
+    float r2 = d2 * light.positionInvRange2.w;
+    float window = clamp(1.0 - r2 * r2, 0.0, 1.0); // 0 at and beyond the range
+    vec3 l = toLight * inversesqrt(d2);            // NaN at the light's position: rejected below
     float ndl = dot(n, l);
-    if (ndl <= 0.0) return vec3(0.0);
-    float r2 = d2 / (range * range);
-    float window = clamp(1.0 - r2 * r2, 0.0, 1.0);
-    float scale = window * window / (d2 + 1.0);
-    if (light.color.w >= -1.0) { // spot
-        float c = dot(light.direction.xyz, -l);
-        float cosOuter = light.color.w, cosInner = light.direction.w;
-        if (cosInner > cosOuter) {
-            float x = clamp((c - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
-            scale *= x * x * (3.0 - 2.0 * x);
-        } else if (c < cosOuter) {
-            return vec3(0.0);
-        }
-    }
+    float x = clamp(dot(light.direction.xyz, -l) * light.color.w + light.direction.w, 0.0, 1.0);
+    float scale = window * window * (x * x * (3.0 - 2.0 * x)) / (d2 + 1.0);
+    if (!(ndl > 0.0)) return vec3(0.0);
     vec3 h = normalize(l + v);
     float spec = specStrength * pow(max(dot(n, h), 0.0), shininess);
     return light.color.rgb * scale * (albedo * ndl + spec);
 }
 
 bool lightReaches(GpuLight light, vec3 p) {
-    vec3 toLight = light.positionRange.xyz - p;
-    float range = light.positionRange.w;
-    return range > 0.0 && dot(toLight, toLight) < range * range;
+    vec3 toLight = light.positionInvRange2.xyz - p;
+    return light.viewBounds.w > 0.0 && dot(toLight, toLight) * light.positionInvRange2.w < 1.0;
 }
 
 // Positive distance in front of the camera.

@@ -18,13 +18,24 @@ namespace {
 constexpr uint32_t kMinLightCapacity = 256;
 constexpr VkDeviceSize kCounterWords = 4 + PENUMBRA_EVAL_COUNTERS;
 
+// A hard-edged spot's step: (c - cosOuter) * 2^40 is exact in sign, and 1 once c exceeds cosOuter
+// by 2^-40 (far below a float's resolution near 1).
+constexpr float kHardSpotScale = 1099511627776.0f;
+
 gpu::GpuLight toGpu(const LocalLight& l, const glm::mat4& view) {
     gpu::GpuLight g{};
-    g.positionRange = glm::vec4(l.position, l.range);
-    g.color = glm::vec4(l.radiance, l.spot ? std::clamp(l.cosOuter, -1.0f, 1.0f) : -2.0f);
-    g.direction = glm::vec4(l.direction, l.cosInner);
+    const bool lit = l.range > 0.0f;
+    g.positionInvRange2 = glm::vec4(l.position, lit ? 1.0f / (l.range * l.range) : 0.0f);
+    float spotScale = 0.0f, spotOffset = 1.0f;
+    if (l.spot) {
+        const float cosOuter = std::clamp(l.cosOuter, -1.0f, 1.0f);
+        spotScale = l.cosInner > cosOuter ? 1.0f / (l.cosInner - cosOuter) : kHardSpotScale;
+        spotOffset = -cosOuter * spotScale;
+    }
+    g.color = glm::vec4(lit ? l.radiance : glm::vec3(0.0f), spotScale);
+    g.direction = glm::vec4(l.direction, spotOffset);
     const glm::vec4 bounds = lightBoundingSphere(l);
-    g.viewBounds = glm::vec4(glm::vec3(view * glm::vec4(glm::vec3(bounds), 1.0f)), bounds.w);
+    g.viewBounds = glm::vec4(glm::vec3(view * glm::vec4(glm::vec3(bounds), 1.0f)), lit ? bounds.w : 0.0f);
     return g;
 }
 

@@ -14,8 +14,12 @@ LightPlan planLights(LightPipeline requested, uint32_t lightCount, const Lightin
     const uint32_t all = lightCount == 0 ? PENUMBRA_LIGHTS_NONE : PENUMBRA_LIGHTS_ALL;
     plan.opaqueMode = plan.blendedMode = all;
     switch (plan.pipeline) {
-    case LightPipeline::ForwardPlus:
     case LightPipeline::Deferred: // shades from the Forward+ tile lists
+        plan.deferredMode = all;
+        if (lightCount <= kUntiledDeferredLights) break;
+        plan.deferredMode = PENUMBRA_LIGHTS_TILES;
+        [[fallthrough]];
+    case LightPipeline::ForwardPlus:
         if (plan.pipeline == LightPipeline::ForwardPlus) plan.opaqueMode = PENUMBRA_LIGHTS_TILES;
         plan.cellsX = (width + PENUMBRA_TILE_SIZE - 1) / PENUMBRA_TILE_SIZE;
         plan.cellsY = (height + PENUMBRA_TILE_SIZE - 1) / PENUMBRA_TILE_SIZE;

@@ -11,8 +11,13 @@ struct LightPlan {
     LightPipeline pipeline = LightPipeline::Forward; // never Auto
     uint32_t opaqueMode = 0;   // PENUMBRA_LIGHTS_* of opaque scene.frag materials in the scene pass
     uint32_t blendedMode = 0;  // of the other scene.frag materials (blended ones see no depth pre-pass)
+    uint32_t deferredMode = 0; // of the deferred lighting pass: TILES, or ALL / NONE for few lights
     uint32_t cellsX = 0, cellsY = 0, cells = 0; // the light grid, when the pipeline fills one
 };
+
+// Deferred shading without tiles up to this many lights: on lavapipe the cull pass costs more
+// than shading every light (1280x720, `lights` scene: equal at 8 lights, 5 ms slower at 6).
+inline constexpr uint32_t kUntiledDeferredLights = 6;
 
 // Auto is resolved by the profile (a scene without point or spot lights runs plain forward).
 LightPlan planLights(LightPipeline requested, uint32_t lightCount, const LightingProfile& profile, uint32_t width,

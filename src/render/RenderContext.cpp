@@ -360,7 +360,8 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
     SceneConstants base{.debugView = uint32_t(std::clamp(settings.debugView, 0, 7)),
                         .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 4)),
                         .shadows = shadowsOn ? 1u : 0u,
-                        .countLights = countLights ? 1u : 0u};
+                        .countLights = countLights ? 1u : 0u,
+                        .sunLit = view.sunIntensity > 0.0f ? 1u : 0u};
     ScenePassInput input;
     input.opaque = base;
     input.opaque.lightMode = plan.opaqueMode;
@@ -387,10 +388,13 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
         timed(PassId::Prepass, [&] {
             mGeometryPass->record(cmd, MaterialPass::GBuffer, base, view, *mTargets, *mManager, frameSet, mDrawCalls);
         });
-        timed(PassId::LightCull, [&] { mLightCull->recordTiles(cmd, frameSet, *mTargets, plan.cellsX, plan.cellsY); });
+        if (plan.deferredMode == PENUMBRA_LIGHTS_TILES)
+            timed(PassId::LightCull, [&] { mLightCull->recordTiles(cmd, frameSet, *mTargets, plan.cellsX, plan.cellsY); });
+        SceneConstants lighting = base;
+        lighting.lightMode = plan.deferredMode;
         bool lit = false;
         timed(PassId::Lighting, [&] {
-            lit = mDeferred->record(cmd, base, settings.lighting.deferredShading == 1, frameSet, *mTargets);
+            lit = mDeferred->record(cmd, lighting, settings.lighting.deferredShading == 1, frameSet, *mTargets);
         });
         input.depthWritten = true;
         input.colorWritten = lit;

@@ -30,7 +30,7 @@ VkCullModeFlags toVk(CullMode c) {
 }
 
 PipelineKey specialized(PipelineKey key, const SceneConstants& c, const MaterialDesc& d) {
-    key.specialization = {c.debugView, c.pcfRadius, c.shadows, materialMaps(d), c.lightMode, c.countLights};
+    key.specialization = {c.debugView, c.pcfRadius, c.shadows, materialMaps(d), c.lightMode, c.countLights, c.sunLit};
     if (c.pass == MaterialPass::DepthOnly) {
         key.fragmentShader.clear();
         key.colorFormats.clear();

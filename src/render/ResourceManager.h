@@ -56,6 +56,7 @@ struct SceneConstants {
     uint32_t shadows = 1;
     uint32_t lightMode = 0;   // PENUMBRA_LIGHTS_*
     uint32_t countLights = 0; // add up the lights evaluated per pixel
+    uint32_t sunLit = 1;      // 0: the sun adds no direct light (dark or below the horizon), compiled out
     MaterialPass pass = MaterialPass::Color;
     bool depthPrepassed = false; // depth already laid down: test LESS_OR_EQUAL, do not write
     bool operator==(const SceneConstants&) const = default;

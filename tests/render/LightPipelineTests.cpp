@@ -4,6 +4,7 @@
 // forward must agree with the CPU reference renderer (an independent implementation).
 #include "penumbra/hierarchy/Primitives.h"
 #include "reference/ReferenceRenderer.h"
+#include "render/LightPlan.h"
 #include "support/HeadlessFixture.h"
 #include "support/ImageCompare.h"
 
@@ -171,6 +172,23 @@ TEST_F(LightPipelines, DeferredOverflowingTilesFallBackToEveryLight) {
     const Image8 deferred = mRender->capturedDisplay();
     const Image8 forward = render(LightPipeline::Forward);
     EXPECT_GE(compareImages(deferred, forward, 1).fractionWithin, 0.999);
+}
+
+TEST_F(LightPipelines, DeferredShadesFewLightsWithoutTilesAndMatchesForward) {
+    point(kEye, {1.0f, 0.8f, 0.6f}, 2.0f, 6.0f); // at the camera
+    spot({-1.0f, 2.0f, 1.0f}, {0.2f, -1.0f, 0.1f}, {1.0f, 0.9f, 0.3f}, 6.0f, 6.0f);
+    point({0.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 1.0f}, 5.0f, 0.0f); // zero radius
+    scatter(kUntiledDeferredLights - 3, 3.0f);
+    for (int fragment : {0, 1}) {
+        mSettings.lighting.deferredShading = fragment;
+        const Image8 deferred = render(LightPipeline::Deferred, {.display = true, .countLights = true});
+        const RenderStats stats = mRender->stats();
+        EXPECT_EQ(stats.lightListCapacity, 0u) << "no tile lists for " << kUntiledDeferredLights << " lights";
+        EXPECT_GT(stats.lightsPerPixel, 0.5 * kUntiledDeferredLights) << "every light on every covered pixel";
+        const CompareResult r = compareImages(deferred, render(LightPipeline::Forward), 1);
+        EXPECT_GE(r.fractionWithin, 0.999) << "fragment " << fragment << ": " << r.pixelsOver << " pixels over, max "
+                                           << r.maxChannelDiff;
+    }
 }
 
 TEST_F(LightPipelines, DeferredFragmentAndComputeShadingGiveTheSameImage) {

@@ -12,14 +12,19 @@ namespace penumbra {
 
 bool DeferredLightingPass::record(VkCommandBuffer cmd, const SceneConstants& c, bool fragment, VkDescriptorSet frameSet,
                                   SceneTargets& targets) {
-    const std::vector<uint32_t> spec{c.debugView, c.pcfRadius, c.shadows, 0u, c.lightMode, c.countLights};
+    const std::vector<uint32_t> spec{c.debugView, c.pcfRadius, c.shadows, 0u, c.lightMode, c.countLights, c.sunLit};
     const PipelineKey key = fragment ? PipelineKey{.vertexShader = "fullscreen.vert",
                                                    .fragmentShader = "deferred.frag",
                                                    .vertexInput = VertexInput::None,
                                                    .cullMode = VK_CULL_MODE_NONE,
-                                                   .depthTest = false,
+                                                   // The triangle lies at depth 1: only pixels the
+                                                   // G-buffer covered pass (lavapipe then skips the
+                                                   // sky's blocks; the sky pass fills them).
+                                                   .depthTest = true,
                                                    .depthWrite = false,
+                                                   .depthCompare = VK_COMPARE_OP_GREATER,
                                                    .colorFormats = {SceneTargets::kHdrFormat},
+                                                   .depthFormat = SceneTargets::kDepthFormat,
                                                    .layout = mFrame.computeLayout(),
                                                    .specialization = spec,
                                                    .name = "pipeline.deferredLighting.fragment"}
@@ -60,14 +65,21 @@ void DeferredLightingPass::recordFragment(VkCommandBuffer cmd, VkPipeline pipeli
     VkRenderingAttachmentInfo color{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = hdr.view,
                                     .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                    .loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE, // every pixel is written
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE, // the sky pass writes the rest
                                     .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
+    // Read-only depth, also sampled by the shader (the layout the G-buffer pass left it in).
+    VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                    .imageView = targets.depth().view,
+                                    .imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_NONE};
     const VkExtent2D e = targets.extent();
     VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                        .renderArea = {{0, 0}, e},
                        .layerCount = 1,
                        .colorAttachmentCount = 1,
-                       .pColorAttachments = &color};
+                       .pColorAttachments = &color,
+                       .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
     setFullViewport(cmd, e);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);

@@ -61,7 +61,8 @@ void GeometryPass::record(VkCommandBuffer cmd, MaterialPass pass, const SceneCon
     vkCmdEndRendering(cmd);
     transitionImage(cmd, targets.depth(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                     VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kReaders, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kReaders | kDepthStages,
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
     if (gbuffer)
         for (int i = 0; i < kGBufferTargets; ++i)
             transitionImage(cmd, targets.gbuffer(i), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
