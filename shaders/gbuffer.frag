@@ -12,14 +12,14 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
 layout(location = 0) out vec4 outAlbedo;
-layout(location = 1) out vec4 outNormal;
-layout(location = 2) out vec4 outPosition;
+layout(location = 1) out uvec4 outSurface;
 
 // Only materials whose emission is albedo * scale are deferred (ResourceManager::createMaterial),
 // so the scale alone is stored.
 void main() {
     Surface surface = materialSurface(inNormal, inTangent, inUv);
     outAlbedo = vec4(surface.albedo, surface.specularStrength);
-    outNormal = vec4(octEncode(surface.normal), surface.shininess, draw.material.w);
-    outPosition = vec4(inWorldPos, 1.0);
+    float viewDepth = -(frame.view * vec4(inWorldPos, 1.0)).z;
+    outSurface = uvec4(floatBitsToUint(vec3(octEncode(surface.normal), viewDepth)),
+                       packHalf2x16(vec2(surface.shininess, draw.material.w)));
 }

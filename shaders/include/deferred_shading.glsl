@@ -12,22 +12,24 @@ layout(constant_id = 4) const int kLightMode = PENUMBRA_LIGHTS_TILES;
 layout(constant_id = 5) const bool kCountLights = false;
 layout(set = 1, binding = 0) uniform sampler2D sceneDepth;
 layout(set = 1, binding = 1) uniform sampler2D gbufferAlbedo;
-layout(set = 1, binding = 2) uniform sampler2D gbufferNormal;
-layout(set = 1, binding = 4) uniform sampler2D gbufferPosition;
+layout(set = 1, binding = 2) uniform usampler2D gbufferSurface;
 
 // Radiance of pixel px; alpha 0 where nothing was drawn (the sky pass fills those).
 vec4 shadeDeferred(ivec2 px) {
     float depth = texelFetch(sceneDepth, px, 0).r;
     if (depth >= 1.0) return vec4(0.0);
     vec4 g0 = texelFetch(gbufferAlbedo, px, 0);
-    vec4 g1 = texelFetch(gbufferNormal, px, 0);
+    uvec4 g1 = texelFetch(gbufferSurface, px, 0);
     vec3 albedo = g0.rgb;
-    vec3 n = octDecode(g1.xy);
+    vec3 n = octDecode(uintBitsToFloat(g1.xy));
+    vec2 shininessEmission = unpackHalf2x16(g1.w);
+    float shininess = shininessEmission.x;
     vec2 fragCoord = vec2(px) + 0.5;
-    vec3 p = texelFetch(gbufferPosition, px, 0).xyz;
+    vec3 ray = frame.pixelRay.xyz + float(px.x) * frame.pixelRayDx.xyz + float(px.y) * frame.pixelRayDy.xyz;
+    vec3 p = frame.cameraPosition.xyz + uintBitsToFloat(g1.z) * ray;
     vec3 v = normalize(frame.cameraPosition.xyz - p);
     float shadow = shadowFactor(p, n);
-    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, g1.z, shadow);
+    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, shininess, shadow);
     // One loop for a list and its overflow (every light): lavapipe runs a loop's first iteration
     // even where no invocation enters it, so a second loop cost as much as one more light. The
     // test is at the end because lavapipe also runs the body of the iteration in which every
@@ -39,9 +41,9 @@ vec4 shadeDeferred(ivec2 px) {
     uint evaluated = kLightMode == PENUMBRA_LIGHTS_NONE ? 0u : overflowed ? lightCount() : listed;
     uint k = 0u;
     if (evaluated > 0u) do {
-        color += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, g0.a, g1.z);
+        color += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, g0.a, shininess);
     } while (++k < evaluated);
-    color += albedo * g1.w;
+    color += albedo * shininessEmission.y;
     if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 
     const int view = kDebugView;

@@ -3,8 +3,9 @@
 #define PENUMBRA_GBUFFER_GLSL
 // G-buffer of the deferred pipeline:
 //   0 (RGBA16F): rgb albedo (linear), a = specular strength
-//   1 (RGBA32F): xy octahedral unit normal, z = shininess, w = emissive scale
-//   2 (RGBA32F): xyz world position (depth alone is too coarse for lights near surfaces)
+//   1 (RGBA32UI): the bits of floats: xy octahedral unit normal, z = view depth (the position is
+//                 frame.pixelRay's ray times it; the D32 depth buffer is too coarse far away),
+//                 w = shininess and emissive scale as two halves
 // with depth from the scene's depth buffer.
 
 vec2 signNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }

@@ -74,6 +74,12 @@ struct FrameUniforms {
     vec4 depthRange;      // x = camera near plane, y = camera far plane
     ivec4 gridInfo;       // x = cells in the light grid (tiles, or clusters over every slice), y = depth slices
     vec4 worldOrigin;     // xyz = world position of the origin of what is drawn (the camera: every position above is camera-relative)
+    // The point drawn at pixel (x, y) (window coordinates of its centre, x + 0.5 and y + 0.5) at
+    // view depth z is cameraPosition + z * (pixelRay + x * pixelRayDx + y * pixelRayDy): the ray is
+    // affine in the pixel for a perspective projection. xyz used, w unused.
+    vec4 pixelRay;
+    vec4 pixelRayDx;
+    vec4 pixelRayDy;
 };
 
 // A point or spot light in world space, with what its shading needs precomputed (LightBuffers).
@@ -112,7 +118,7 @@ struct PostPush {
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
-static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 6 * 16);
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 9 * 16);
 static_assert(sizeof(penumbra::gpu::GpuLight) == 64);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 128); // the smallest maxPushConstantsSize Vulkan allows
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);

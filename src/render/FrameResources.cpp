@@ -38,7 +38,6 @@ const std::vector<BindingDesc> kComputeBindings{
     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-    {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // G-buffer world positions
 };
 constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write
 

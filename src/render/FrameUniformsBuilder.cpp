@@ -55,6 +55,21 @@ gpu::FrameUniforms makeFrameUniforms(const SceneView& view, const RenderSettings
     u.skySun = {sunXz.x, sunXz.y, 0.0f, 0.0f};
     u.debug = {s.debugView, int(extent.width), int(extent.height), 0};
     u.invProj = glm::inverse(view.proj);
+    {
+        // In double: the steps are differences of nearby rays.
+        const glm::dmat4 invProj = glm::inverse(glm::dmat4(view.proj));
+        const glm::dmat3 toWorld = glm::dmat3(glm::inverse(glm::dmat4(view.view)));
+        const glm::dvec2 size{double(extent.width), double(extent.height)};
+        auto rayAt = [&](double x, double y) { // view depth 1 under window point (x, y)
+            const glm::dvec4 q = invProj * glm::dvec4(x / size.x * 2.0 - 1.0, y / size.y * 2.0 - 1.0, 0.0, 1.0);
+            const glm::dvec3 r = glm::dvec3(q) / q.w;
+            return toWorld * (r / -r.z);
+        };
+        const glm::dvec3 r0 = rayAt(0.5, 0.5);
+        u.pixelRay = glm::vec4(glm::vec3(r0), 0.0f);
+        u.pixelRayDx = glm::vec4(glm::vec3(rayAt(1.5, 0.5) - r0), 0.0f);
+        u.pixelRayDy = glm::vec4(glm::vec3(rayAt(0.5, 1.5) - r0), 0.0f);
+    }
     u.lightInfo = {int(view.lights.size()), int(plan.cellsX), int(plan.cellsY), int(cellCapacity)};
     const float nearPlane = std::max(view.nearPlane, 1e-4f), farPlane = std::max(view.farPlane, nearPlane * 1.001f);
     // Slices cover the depths the scene's bounds occupy, not all of near..far: with a far plane

@@ -38,7 +38,7 @@ PipelineKey specialized(PipelineKey key, const SceneConstants& c, const Material
         key.name += ".depth";
     } else if (c.pass == MaterialPass::GBuffer) {
         key.fragmentShader = "gbuffer.frag";
-        key.colorFormats = {kGBufferFormat, kGBufferNormalFormat, kGBufferPositionFormat};
+        key.colorFormats = {kGBufferFormat, kGBufferSurfaceFormat};
         key.alphaBlend = false;
         key.name += ".gbuffer";
     }

@@ -31,14 +31,16 @@ struct GpuTexture {
     GpuImage image;
 };
 
+// The G-buffer (gbuffer.glsl): albedo and specular strength; and the normal, view depth,
+// shininess and emission as raw 32-bit words. Normals at 32 bits: at 16 a high Blinn-Phong
+// exponent turns the quantisation into visible highlight differences from forward shading. The
+// view depth is stored (positions are its pixel's ray times it) rather than taken from the D32
+// depth buffer, which is ~1 mm off at 30 m: enough to change the light from a point light
+// centimetres from a surface. Two targets, not three: on lavapipe every fetched texture and
+// written target costs milliseconds at 1280x720.
 inline constexpr VkFormat kGBufferFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-// Normals at 32 bits: at 16 a high Blinn-Phong exponent turns the quantisation into visible
-// highlight differences from forward shading.
-inline constexpr VkFormat kGBufferNormalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-// World positions are stored rather than reconstructed from D32 depth, which is ~1 mm off at
-// 30 m: enough to change the light from a point light centimetres from a surface.
-inline constexpr VkFormat kGBufferPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-inline constexpr int kGBufferTargets = 3;
+inline constexpr VkFormat kGBufferSurfaceFormat = VK_FORMAT_R32G32B32A32_UINT;
+inline constexpr int kGBufferTargets = 2;
 
 // Which variant of a material a scene-pass step draws with.
 enum class MaterialPass : uint32_t {

@@ -37,15 +37,14 @@ void SceneTargets::create(VkExtent2D extent) {
     writeStorageImage(mDevice, mComputeSet, 3, mHdr.view);
     // Until the G-buffer exists its bindings hold the depth view: no pass reads them then, but
     // every binding of a bound set must be valid (lavapipe dereferences them all).
-    for (uint32_t b : {1u, 2u, 4u})
+    for (uint32_t b : {1u, 2u})
         writeImage(mDevice, mComputeSet, b, mDepth.view, mNearest, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
 }
 
 namespace {
-constexpr VkFormat kFormats[kGBufferTargets] = {kGBufferFormat, kGBufferNormalFormat, kGBufferPositionFormat};
-constexpr const char* kNames[kGBufferTargets] = {"penumbra.gbuffer.albedo", "penumbra.gbuffer.normal",
-                                                 "penumbra.gbuffer.position"};
-constexpr uint32_t kBindings[kGBufferTargets] = {1, 2, 4}; // set 1 of the light passes
+constexpr VkFormat kFormats[kGBufferTargets] = {kGBufferFormat, kGBufferSurfaceFormat};
+constexpr const char* kNames[kGBufferTargets] = {"penumbra.gbuffer.albedo", "penumbra.gbuffer.surface"};
+constexpr uint32_t kBindings[kGBufferTargets] = {1, 2}; // set 1 of the light passes
 } // namespace
 
 void SceneTargets::createGBuffer() {
