@@ -9,6 +9,10 @@ layout(set = 0, binding = 5) uniform sampler2D shadowMapDepth;
 
 // The sky's base gradient: zenith blue to a pale horizon, darker ground below. Evaluated per
 // pixel: cheaper than sampling a cubemap of it on lavapipe, and exact.
+// False when the sun adds no direct light (dark, or below the horizon): its terms in the lighting
+// and the sky are then exactly zero, and lavapipe would still pay for them on every pixel.
+layout(constant_id = 6) const bool kSunLit = true;
+
 vec3 skyGradient(vec3 d) {
     const vec3 zenith = vec3(0.08, 0.25, 0.75);
     const vec3 horizon = vec3(0.5, 0.65, 0.9);
@@ -23,6 +27,7 @@ vec3 skyRadiance(vec3 dir) {
     vec3 d = normalize(dir);
     vec3 sunRadiance = frame.sunColor.rgb * frame.sunDirection.w;
     vec3 sky = skyGradient(d) * frame.skyHorizon.rgb;
+    if (!kSunLit) return sky;
     float dusk = frame.skyHorizon.w;
     if (dusk > 0.0) {
         float towardSun = 0.5 + 0.5 * dot(normalize(d.xz + vec2(1e-5)), frame.skySun.xy);

@@ -6,9 +6,7 @@
 // Scene-pass options compiled in per pipeline variant (SceneConstants in ResourceManager.h).
 layout(constant_id = 1) const int kPcfRadius = 1;
 layout(constant_id = 2) const bool kShadows = true;
-// False when the sun adds no direct light (dark, or below the horizon): its term is then exactly
-// zero, and lavapipe would still pay for it on every pixel.
-layout(constant_id = 6) const bool kSunLit = true;
+
 
 #define PENUMBRA_SHADOW_POISSON 4
 

@@ -28,6 +28,9 @@ ScenePass::ScenePass(PipelineCache& pipelines, FrameResources& frame) : mPipelin
     sky.specialization = {1u};
     sky.name = "pipeline.sky.shadowMapView";
     mSkyPipeline[1] = pipelines.acquireBuiltIn(sky);
+    sky.specialization = {0u, 1u, 1u, 0u, 0u, 0u, 0u}; // constant 6 (kSunLit) off, the others their defaults
+    sky.name = "pipeline.sky.sunBelowHorizon";
+    mSkyPipeline[2] = pipelines.acquireBuiltIn(sky);
 }
 
 void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings,
@@ -90,7 +93,8 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
     }
     if (settings.sky.enabled) {
         const bool shadowMapView = settings.debugView == int(DebugView::ShadowMap);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mSkyPipeline[shadowMapView ? 1 : 0]));
+        const uint32_t variant = shadowMapView ? 1 : view.sunIntensity > 0.0f ? 0 : 2;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mSkyPipeline[variant]));
         drawer.invalidate();
         vkCmdDraw(cmd, 3, 1, 0, 0);
         drawCalls++;

@@ -32,7 +32,7 @@ public:
 private:
     PipelineCache& mPipelines;
     FrameResources& mFrame;
-    uint32_t mSkyPipeline[2] = {}; // [1]: the shadow-map debug view
+    uint32_t mSkyPipeline[3] = {}; // [1]: the shadow-map debug view, [2]: a sun that adds no light
 };
 
 } // namespace penumbra
