@@ -24,14 +24,9 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
     evaluated = 0u;
     vec3 sum = vec3(0.0);
     if (kLightMode == PENUMBRA_LIGHTS_NONE) return sum;
-    // Loops test at the end (see deferred_shading.glsl).
     if (kLightMode == PENUMBRA_LIGHTS_ALL) {
         evaluated = lightCount();
-        uint i = 0u;
-        if (evaluated > 0u) do {
-            sum += evalLocalLight(fetchLight(i), p, n, v, albedo, specStrength, shininess);
-        } while (++i < evaluated);
-        return sum;
+        return sumLocalLights(0u, false, evaluated, p, n, v, albedo, specStrength, shininess);
     }
     uint cell = kLightMode == PENUMBRA_LIGHTS_TILES ? tileCell(gl_FragCoord.xy) : clusterCell(gl_FragCoord.xy, viewDepth(p));
     // One loop for both cases: lavapipe runs a loop's first iteration even where no invocation
@@ -39,11 +34,7 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
     uint listed = cellLightCount(cell);
     bool overflowed = listed > cellCapacity();
     evaluated = overflowed ? lightCount() : listed;
-    uint k = 0u;
-    if (evaluated > 0u) do {
-        sum += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, specStrength, shininess);
-    } while (++k < evaluated);
-    return sum;
+    return sumLocalLights(cell, !overflowed, evaluated, p, n, v, albedo, specStrength, shininess);
 }
 
 void main() {
@@ -68,7 +59,7 @@ void main() {
     else if (view == PENUMBRA_DEBUG_LIGHT_COUNT) {
         uint reaching = 0u;
         if (kLightMode == PENUMBRA_LIGHTS_ALL || kLightMode == PENUMBRA_LIGHTS_NONE) {
-            for (uint i = 0u; i < lightCount(); ++i) reaching += lightReaches(fetchLight(i), inWorldPos) ? 1u : 0u;
+            for (uint i = 0u; i < lightCount(); ++i) reaching += lightReaches(i, inWorldPos) ? 1u : 0u;
         } else {
             reaching = evaluated;
         }

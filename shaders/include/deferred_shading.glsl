@@ -31,18 +31,13 @@ vec4 shadeDeferred(ivec2 px) {
     float shadow = shadowFactor(p, n);
     vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, shininess, shadow);
     // One loop for a list and its overflow (every light): lavapipe runs a loop's first iteration
-    // even where no invocation enters it, so a second loop cost as much as one more light. The
-    // test is at the end because lavapipe also runs the body of the iteration in which every
-    // invocation leaves a loop that tests first.
+    // even where no invocation enters it, so a second loop cost as much as one more light.
     bool tiled = kLightMode == PENUMBRA_LIGHTS_TILES;
     uint cell = tiled ? tileCell(fragCoord) : 0u;
     uint listed = tiled ? cellLightCount(cell) : 0u;
     bool overflowed = !tiled || listed > cellCapacity();
     uint evaluated = kLightMode == PENUMBRA_LIGHTS_NONE ? 0u : overflowed ? lightCount() : listed;
-    uint k = 0u;
-    if (evaluated > 0u) do {
-        color += evalLocalLight(fetchLight(overflowed ? k : cellLight(cell, k)), p, n, v, albedo, g0.a, shininess);
-    } while (++k < evaluated);
+    color += sumLocalLights(cell, !overflowed, evaluated, p, n, v, albedo, g0.a, shininess);
     color += albedo * shininessEmission.y;
     if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 

@@ -87,7 +87,7 @@ struct FrameUniforms {
 // (c - cosOuter) / (cosInner - cosOuter) for a spot, a steep step at cosOuter for a spot with
 // cosInner <= cosOuter, and 1 (scale 0, offset 1) for a point light.
 struct GpuLight {
-    vec4 positionInvRange2; // xyz position, w = 1 / range^2 (no light at or beyond the range)
+    vec4 positionInvRange2; // xyz position, w = 1 / range^2 (no light at or beyond the range; +inf: none at all)
     vec4 color;             // rgb radiance scale (colour * intensity; 0 for a light of range <= 0), w = spot scale
     vec4 direction;         // xyz unit cone axis, w = spot offset
     vec4 viewBounds;        // view-space bounding sphere of what it reaches (xyz centre, w radius; <= 0: nothing), for culling

@@ -57,9 +57,39 @@ vec3 evalLocalLight(GpuLight light, vec3 p, vec3 n, vec3 v, vec3 albedo, float s
     return light.color.rgb * scale * (albedo * ndl + spec);
 }
 
-bool lightReaches(GpuLight light, vec3 p) {
-    vec3 toLight = light.positionInvRange2.xyz - p;
-    return light.viewBounds.w > 0.0 && dot(toLight, toLight) * light.positionInvRange2.w < 1.0;
+// Whether light i can add anything at p: within its range (evalLocalLight's falloff is exactly 0
+// from there on, by the same product). One texel and a few operations.
+bool lightReaches(uint i, vec3 p) {
+    vec4 positionInvRange2 = texelFetch(lightTexels, int(i) * 4);
+    vec3 toLight = positionInvRange2.xyz - p;
+    return dot(toLight, toLight) * positionInvRange2.w < 1.0;
+}
+
+// evalLocalLight summed over `count` lights: entry k is light k, or entry k of `cell`'s list when
+// fromList. Per 32 entries in two phases: the bits of those that reach p, then the full
+// evaluation of those alone. lavapipe runs every path of a branch for every pixel but leaves a
+// loop once all its invocations have, so a pixel pays for the most lights reaching one of its
+// neighbours, not for every entry. Loops test at their end: lavapipe also runs the body of the
+// iteration in which every invocation leaves a loop that tests first.
+vec3 sumLocalLights(uint cell, bool fromList, uint count, vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength,
+                    float shininess) {
+    vec3 sum = vec3(0.0);
+    uint base = 0u;
+    if (count > 0u) do {
+        uint chunk = min(count - base, 32u);
+        uint reaching = 0u;
+        uint j = 0u;
+        do {
+            if (lightReaches(fromList ? cellLight(cell, base + j) : base + j, p)) reaching |= 1u << j;
+        } while (++j < chunk);
+        if (reaching != 0u) do {
+            uint k = base + uint(findLSB(reaching));
+            reaching &= reaching - 1u;
+            sum += evalLocalLight(fetchLight(fromList ? cellLight(cell, k) : k), p, n, v, albedo, specStrength, shininess);
+        } while (reaching != 0u);
+        base += 32u;
+    } while (base < count);
+    return sum;
 }
 
 // Positive distance in front of the camera.

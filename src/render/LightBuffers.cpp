@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace penumbra {
@@ -25,7 +26,8 @@ constexpr float kHardSpotScale = 1099511627776.0f;
 gpu::GpuLight toGpu(const LocalLight& l, const glm::mat4& view) {
     gpu::GpuLight g{};
     const bool lit = l.range > 0.0f;
-    g.positionInvRange2 = glm::vec4(l.position, lit ? 1.0f / (l.range * l.range) : 0.0f);
+    // A light of range <= 0 reaches nothing: d^2 * inf is never below 1 (lightReaches).
+    g.positionInvRange2 = glm::vec4(l.position, lit ? 1.0f / (l.range * l.range) : std::numeric_limits<float>::infinity());
     float spotScale = 0.0f, spotOffset = 1.0f;
     if (l.spot) {
         const float cosOuter = std::clamp(l.cosOuter, -1.0f, 1.0f);
