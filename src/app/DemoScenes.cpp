@@ -237,7 +237,7 @@ Status buildModels(SceneBuilder& b, LoadedScene& out, HierarchyContext& scene, R
 // `lights.count` animated point and spot lights.
 Status buildLights(SceneBuilder& b, LoadedScene& out) {
     constexpr float kHalf = 20.0f;
-    PENUMBRA_TRY(plane, b.mesh(makePlane(2.0f * kHalf + 4.0f, 2.0f * kHalf + 4.0f, 8), "ground"));
+    PENUMBRA_TRY(plane, b.mesh(makePlane(2.0f * kHalf + 4.0f, 2.0f * kHalf + 4.0f, 1), "ground"));
     PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
     PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
     PENUMBRA_TRY(ground, b.material("ground", {0.5f, 0.5f, 0.5f}, 0.3f, 32.0f));
