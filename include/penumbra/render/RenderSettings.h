@@ -58,7 +58,9 @@ struct SkySettings {
 
 struct LightingSettings {
     int pipeline = static_cast<int>(LightPipeline::Auto); // auto: chosen per light count from the device profile
-    int deferredShading = 0; // deferred lighting as 0 = a compute dispatch, 1 = a fullscreen fragment pass
+    // Deferred lighting as 0 = a compute dispatch, 1 = a fullscreen fragment pass (the default: its
+    // depth test skips the sky's pixels; on lavapipe 18 against 25-30 ms at 6 lights, 1280x720).
+    int deferredShading = 1;
 };
 
 // The `lights` demo scene.
