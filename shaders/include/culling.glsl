@@ -47,20 +47,30 @@ Cell frustumPiece(vec2 p0, vec2 p1, float z0, float z1) {
     return cell;
 }
 
+// The light's bounding sphere (view space), computed on the CPU once a frame (LightBuffers): a
+// point light's range sphere, a spot's sphere around its cone; widened so rounding loses nothing.
+// Radius <= 0: the light reaches nothing.
+vec4 cullingSphere(GpuLight light) {
+    return light.viewBounds.w > 0.0 ? vec4(light.viewBounds.xyz, light.viewBounds.w * 1.0001 + 1e-4) : vec4(0.0, 0.0, 0.0, -1.0);
+}
+
+bool sphereTouchesBox(vec4 s, vec3 lo, vec3 hi) {
+    vec3 d = max(lo - s.xyz, vec3(0.0)) + max(s.xyz - hi, vec3(0.0));
+    return s.w > 0.0 && dot(d, d) <= s.w * s.w;
+}
+
+bool sphereInsidePlanes(vec4 s, vec3 planes[4]) {
+    // Widened by a relative margin too: the planes pass through the eye, so rounding grows with distance.
+    float slack = s.w + 1e-4 * length(s.xyz);
+    for (int i = 0; i < 4; ++i)
+        if (dot(planes[i], s.xyz) < -slack) return false;
+    return s.w > 0.0;
+}
+
 // Whether the light's bounding sphere touches the cell (view space).
 bool lightTouchesCell(GpuLight light, Cell cell) {
-    if (!(light.viewBounds.w > 0.0)) return false;
-    // Computed on the CPU once a frame (LightBuffers): a point light's range sphere, a spot's
-    // sphere around its cone.
-    vec3 c = light.viewBounds.xyz;
-    float r = light.viewBounds.w * 1.0001 + 1e-4;
-    vec3 d = max(cell.lo - c, vec3(0.0)) + max(c - cell.hi, vec3(0.0));
-    if (dot(d, d) > r * r) return false;
-    // Widened by a relative margin too: the planes pass through the eye, so rounding grows with distance.
-    float slack = r + 1e-4 * length(c);
-    for (int i = 0; i < 4; ++i)
-        if (dot(cell.planes[i], c) < -slack) return false;
-    return true;
+    vec4 s = cullingSphere(light);
+    return sphereTouchesBox(s, cell.lo, cell.hi) && sphereInsidePlanes(s, cell.planes);
 }
 
 // Positive view depth of a depth-buffer value.

@@ -35,7 +35,7 @@ void LightCullPass::recordTiles(VkCommandBuffer cmd, VkDescriptorSet frameSet, c
 }
 
 void LightCullPass::recordClusters(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneTargets& targets) {
-    dispatch(cmd, mClusters, frameSet, targets, PENUMBRA_CLUSTERS_X, PENUMBRA_CLUSTERS_Y, PENUMBRA_CLUSTERS_Z);
+    dispatch(cmd, mClusters, frameSet, targets, PENUMBRA_CLUSTERS_X, PENUMBRA_CLUSTERS_Y, 1); // a group per column of slices
 }
 
 } // namespace penumbra
