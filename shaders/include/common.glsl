@@ -7,12 +7,12 @@ layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = 5) uniform sampler2D shadowMapDepth;
 
-// The sky's base gradient: zenith blue to a pale horizon, darker ground below. Evaluated per
-// pixel: cheaper than sampling a cubemap of it on lavapipe, and exact.
 // False when the sun adds no direct light (dark, or below the horizon): its terms in the lighting
 // and the sky are then exactly zero, and lavapipe would still pay for them on every pixel.
 layout(constant_id = 6) const bool kSunLit = true;
 
+// The sky's base gradient: zenith blue to a pale horizon, darker ground below. Evaluated per
+// pixel: cheaper than sampling a cubemap of it on lavapipe, and exact.
 vec3 skyGradient(vec3 d) {
     const vec3 zenith = vec3(0.08, 0.25, 0.75);
     const vec3 horizon = vec3(0.5, 0.65, 0.9);

@@ -7,7 +7,6 @@
 layout(constant_id = 1) const int kPcfRadius = 1;
 layout(constant_id = 2) const bool kShadows = true;
 
-
 #define PENUMBRA_SHADOW_POISSON 4
 
 // 16-tap Poisson disk over a radius of 2 texels, rotated per shadow-map texel by interleaved

@@ -193,12 +193,17 @@ TEST_F(LightPipelines, DeferredShadesFewLightsWithoutTilesAndMatchesForward) {
 
 TEST_F(LightPipelines, DeferredFragmentAndComputeShadingGiveTheSameImage) {
     scatter(40, 3.0f);
-    mSettings.lighting.deferredShading = 0;
-    const Image8 compute = render(LightPipeline::Deferred);
-    mSettings.lighting.deferredShading = 1;
-    const Image8 fragment = render(LightPipeline::Deferred);
-    const CompareResult r = compareImages(fragment, compute, 0);
-    EXPECT_EQ(r.pixelsOver, 0u) << "max difference " << r.maxChannelDiff;
+    // Without the sky, what nothing was drawn on stays black in both (the fragment pass runs right
+    // after a frame with the sky, whose pixels a pass that did not write them would still show).
+    for (bool sky : {true, false}) {
+        mSettings.sky.enabled = sky;
+        mSettings.lighting.deferredShading = 1;
+        const Image8 fragment = render(LightPipeline::Deferred);
+        mSettings.lighting.deferredShading = 0;
+        const Image8 compute = render(LightPipeline::Deferred);
+        const CompareResult r = compareImages(fragment, compute, 0);
+        EXPECT_EQ(r.pixelsOver, 0u) << "sky " << sky << ": max difference " << r.maxChannelDiff;
+    }
 }
 
 TEST_F(LightPipelines, CullingEvaluatesFewerLightsThanForward) {

@@ -65,8 +65,11 @@ void DeferredLightingPass::recordFragment(VkCommandBuffer cmd, VkPipeline pipeli
     VkRenderingAttachmentInfo color{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = hdr.view,
                                     .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                    .loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE, // the sky pass writes the rest
-                                    .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
+                                    // Pixels nothing was drawn on are 0, as the compute variant writes
+                                    // them (the sky pass, when on, paints them).
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                    .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 0.0f}}}};
     // Read-only depth, also sampled by the shader (the layout the G-buffer pass left it in).
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = targets.depth().view,
