@@ -16,8 +16,9 @@ struct LightPlan {
 };
 
 // Deferred shading without tiles up to this many lights: on lavapipe the cull pass costs more
-// than shading every light (1280x720, `lights` scene: equal at 8 lights, 5 ms slower at 6).
-inline constexpr uint32_t kUntiledDeferredLights = 6;
+// than its lists save, each pixel's range tests being cheap (sumLocalLights). 1280x720, `lights`
+// scene, alternated: untiled 4-6 ms faster at 8 and 16 lights, 2-3 ms at 32, 7-10 ms slower at 64.
+inline constexpr uint32_t kUntiledDeferredLights = 32;
 
 // Auto is resolved by the profile (a scene without point or spot lights runs plain forward).
 LightPlan planLights(LightPipeline requested, uint32_t lightCount, const LightingProfile& profile, uint32_t width,
