@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <string>
 
 namespace penumbra {
 
@@ -27,20 +28,28 @@ ShadowPass::ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCa
                              "penumbra.sampler.shadow");
     mRawSampler = createSampler(device, {.filter = VK_FILTER_NEAREST, .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE},
                                 "penumbra.sampler.shadowRaw");
-    PipelineKey key{.vertexShader = "shadow.vert",
-                    .vertexInput = VertexInput::PositionOnly,
-                    .cullMode = VK_CULL_MODE_NONE,
-                    .depthFormat = kFormat,
-                    .layout = frame.sceneLayout(),
-                    .name = "pipeline.shadow"};
-    mPipeline = pipelines.acquireBuiltIn(key);
-    key.vertexShader = "shadow_mask.vert";
-    key.fragmentShader = "shadow_mask.frag";
-    key.vertexInput = VertexInput::Full;
-    for (uint32_t textured = 0; textured < 2; ++textured) {
-        key.specialization = {textured};
-        key.name = textured ? "pipeline.shadow.maskTextured" : "pipeline.shadow.mask";
-        mMaskPipelines[textured] = pipelines.acquireBuiltIn(key);
+    // A caster culls the faces its material culls in the view: what the camera cannot see of a
+    // single-sided surface casts no shadow either, and lavapipe sets up half the triangles. The
+    // light's projection does not flip Y as the camera's does, so the faces turned away from the
+    // sun wind clockwise here: culling "front" faces culls those.
+    for (uint32_t twoSided = 0; twoSided < 2; ++twoSided) {
+        const VkCullModeFlags cull = twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_FRONT_BIT;
+        const std::string suffix = twoSided ? ".twoSided" : "";
+        PipelineKey key{.vertexShader = "shadow.vert",
+                        .vertexInput = VertexInput::PositionOnly,
+                        .cullMode = cull,
+                        .depthFormat = kFormat,
+                        .layout = frame.sceneLayout(),
+                        .name = "pipeline.shadow" + suffix};
+        mPipeline[twoSided] = pipelines.acquireBuiltIn(key);
+        key.vertexShader = "shadow_mask.vert";
+        key.fragmentShader = "shadow_mask.frag";
+        key.vertexInput = VertexInput::Full;
+        for (uint32_t textured = 0; textured < 2; ++textured) {
+            key.specialization = {textured};
+            key.name = (textured ? "pipeline.shadow.maskTextured" : "pipeline.shadow.mask") + suffix;
+            mMaskPipelines[twoSided][textured] = pipelines.acquireBuiltIn(key);
+        }
     }
     createMap(resolution);
 }
@@ -126,8 +135,10 @@ void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
         const GpuMaterial* material = resources.material(d.material);
         const bool masked = material && material->desc.blend == BlendMode::Mask;
         if (masked && !resources.texturesAlive(material->desc)) continue;
-        const VkPipeline pipeline =
-            mPipelines.get(masked ? mMaskPipelines[material->desc.albedoTexture ? 1 : 0] : mPipeline);
+        // Materials that cull nothing (or front faces) cast from both sides.
+        const uint32_t twoSided = !material || material->desc.cull != CullMode::Back ? 1 : 0;
+        const VkPipeline pipeline = mPipelines.get(masked ? mMaskPipelines[twoSided][material->desc.albedoTexture ? 1 : 0]
+                                                          : mPipeline[twoSided]);
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

@@ -48,8 +48,9 @@ private:
     GpuImage mMap;
     VkSampler mSampler = VK_NULL_HANDLE;
     VkSampler mRawSampler = VK_NULL_HANDLE;
-    uint32_t mPipeline = 0;
-    uint32_t mMaskPipelines[2] = {}; // masked casters: [1] with an albedo texture
+    // [0] back faces culled, [1] two-sided (the material's cull mode in the view).
+    uint32_t mPipeline[2] = {};
+    uint32_t mMaskPipelines[2][2] = {}; // masked casters: [..][1] with an albedo texture
 };
 
 } // namespace penumbra
