@@ -41,6 +41,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/App.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/CameraController.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/DemoScenes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/ContentScenes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/LightField.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorActions.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorCommands.cpp

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "app/DemoScenes.h"
 
+#include "app/ContentScenes.h"
 #include "app/LightField.h"
+#include "app/SceneBuilder.h"
 #include "app/ModelInstantiator.h"
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/Primitives.h"
@@ -16,48 +18,6 @@
 
 namespace penumbra {
 namespace {
-
-// Collects what a scene creates; any failure unwinds through releaseScene().
-class SceneBuilder {
-public:
-    SceneBuilder(HierarchyContext& scene, RenderContext& render, LoadedScene& out)
-        : mScene(scene), mRender(render), mOut(out) {}
-
-    Result<MeshHandle> mesh(const MeshData& data, const std::string& name) {
-        auto m = mRender.createMesh(data, name);
-        if (m) mOut.meshes.push_back(*m);
-        return m;
-    }
-    Result<MaterialHandle> material(const std::string& name, glm::vec3 color, float spec, float shininess) {
-        MaterialDesc d;
-        d.name = name;
-        d.baseColor = glm::vec4(color, 1.0f);
-        d.specularStrength = spec;
-        d.shininess = shininess;
-        auto m = mRender.createMaterial(d);
-        if (m) mOut.materials.push_back(*m);
-        return m;
-    }
-    Entity object(const std::string& name, MeshHandle mesh, MaterialHandle material, glm::vec3 position,
-                  glm::vec3 scale = glm::vec3(1.0f), glm::quat rotation = glm::quat(1, 0, 0, 0)) {
-        Entity e = mScene.createEntity(name);
-        mScene.add(e, Transform{.position = position, .rotation = rotation, .scale = scale});
-        mScene.add(e, Render{.mesh = mesh, .material = material});
-        mOut.entities.push_back(e);
-        return e;
-    }
-
-    HierarchyContext& scene() { return mScene; }
-
-private:
-    HierarchyContext& mScene;
-    RenderContext& mRender;
-    LoadedScene& mOut;
-};
-
-#define PENUMBRA_TRY(var, expr)                 \
-    auto var = (expr);                          \
-    if (!var) return var.error();
 
 Status buildDefault(SceneBuilder& b, LoadedScene& out) {
     PENUMBRA_TRY(plane, b.mesh(makePlane(24.0f, 24.0f, 1), "ground"));
@@ -204,28 +164,8 @@ Status buildModels(SceneBuilder& b, LoadedScene& out, HierarchyContext& scene, R
     PENUMBRA_TRY(plane, b.mesh(makePlane(30.0f, 16.0f, 2), "ground"));
     PENUMBRA_TRY(ground, b.material("ground", {0.35f, 0.35f, 0.33f}, 0.1f, 16.0f));
     b.object("Ground", *plane, *ground, {0, 0, 0});
-    for (const auto& [file, where] : models) {
-        auto m = instantiateModel(dir + file, scene, render, log);
-        if (!m) return Error{m.error().message + " (the models come from the Debian package assimp-testmodels)"};
-        // Keep the model's entities and resources, drop its own camera and sun.
-        scene.destroyEntity(m->camera);
-        scene.destroyEntity(m->sun);
-        // instantiateModel frames the bounding sphere to fill 70% of a 55-degree view.
-        const float radius = m->distance * std::tan(glm::radians(27.5f)) * 0.7f;
-        const float scale = 1.5f / std::max(radius, 1e-4f);
-        Entity place = scene.createEntity(std::string("Model ") + file);
-        scene.add(place, Transform{.position = where + glm::vec3(0.0f, 1.6f, 0.0f) - m->focus * scale,
-                                   .scale = glm::vec3(scale)});
-        out.entities.push_back(place);
-        for (Entity e : m->entities) {
-            if (e == m->camera || e == m->sun || !scene.isAlive(e)) continue;
-            if (!scene.parent(e)) scene.setParent(e, place);
-            out.entities.push_back(e);
-        }
-        out.meshes.insert(out.meshes.end(), m->meshes.begin(), m->meshes.end());
-        out.materials.insert(out.materials.end(), m->materials.begin(), m->materials.end());
-        out.textures.insert(out.textures.end(), m->textures.begin(), m->textures.end());
-    }
+    for (const auto& [file, where] : models)
+        if (auto placed = placeModel(dir + file, where, 1.5f, scene, render, log, out); !placed) return placed.error();
     out.focus = {0.0f, 1.5f, 0.0f};
     out.distance = 16.0f;
     out.yawDeg = 15.0f;
@@ -274,7 +214,9 @@ std::vector<DemoSceneInfo> demoScenes() {
             {"water", "a Gerstner sea at sunset with floating objects (Fresnel sky reflection, sun glints)"},
             {"hierarchy", "an orrery: parented transforms animated by per-tick callbacks"},
             {"models", "glTF models from the assimp test set (BoxTextured, 2CylinderEngine, ClearCoat)"},
-            {"lights", "many animated point and spot lights over blocks at night (lights.count, render.pipeline)"}};
+            {"lights", "many animated point and spot lights over blocks at night (lights.count, render.pipeline)"},
+            {"engine", "2CylinderEngine (assimp test set, 121k triangles drawn) on a ground plane, filling the view"},
+            {"shapes53k", "53k triangles in 12 meshes, normals only: the size of the reference shadow-mapping sample"}};
 }
 
 Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,
@@ -288,10 +230,11 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     else if (name == "water") s = buildWater(b, out, render, water);
     else if (name == "hierarchy") s = buildOrrery(b, out);
     else if (name == "lights") s = buildLights(b, out);
-    else if (name == "models") {
+    else if (name == "shapes53k") s = buildShapesScene(b, out);
+    else if (name == "engine" || name == "models") {
         Log quiet;
         quiet.setEchoLevel(LogLevel::Error);
-        s = buildModels(b, out, scene, render, quiet);
+        s = name == "engine" ? buildEngineScene(b, out, scene, render, quiet) : buildModels(b, out, scene, render, quiet);
     }
     else if (name.find('.') != std::string::npos) {
         s = Error{"--scene: '" + name + "': loading scene and glTF files is not implemented yet; "

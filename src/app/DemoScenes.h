@@ -40,6 +40,9 @@ struct LoadedScene {
     std::function<void(HierarchyContext&, const RenderSettings&, double time)> update;
     std::function<void(HierarchyContext&)> release;
     glm::vec3 focus{0.0f};
+    // World bounds of a loaded model's geometry (instantiateModel); zero for other scenes.
+    glm::vec3 boundsMin{0.0f};
+    glm::vec3 boundsMax{0.0f};
     float distance = 10.0f;
     float yawDeg = 40.0f;
     float pitchDeg = -25.0f;

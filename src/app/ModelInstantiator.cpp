@@ -166,6 +166,8 @@ private:
         const float halfFov = glm::radians(kFramingFovDeg) * 0.5f;
         const float silhouette = std::atan(kFramingFill * std::tan(halfFov));
         mOut.focus = 0.5f * (lo + hi);
+        mOut.boundsMin = lo;
+        mOut.boundsMax = hi;
         mOut.distance = radius / std::sin(silhouette);
         mOut.yawDeg = kFramingYawDeg;
         mOut.pitchDeg = kFramingPitchDeg;

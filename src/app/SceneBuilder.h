@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "app/DemoScenes.h"
+#include "penumbra/hierarchy/Components.h"
+#include "penumbra/hierarchy/HierarchyContext.h"
+#include "penumbra/render/RenderContext.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <string>
+
+namespace penumbra {
+
+// Collects what a scene creates; any failure unwinds through releaseScene().
+class SceneBuilder {
+public:
+    SceneBuilder(HierarchyContext& scene, RenderContext& render, LoadedScene& out)
+        : mScene(scene), mRender(render), mOut(out) {}
+
+    Result<MeshHandle> mesh(const MeshData& data, const std::string& name) {
+        auto m = mRender.createMesh(data, name);
+        if (m) mOut.meshes.push_back(*m);
+        return m;
+    }
+    Result<MaterialHandle> material(const std::string& name, glm::vec3 color, float spec, float shininess) {
+        MaterialDesc d;
+        d.name = name;
+        d.baseColor = glm::vec4(color, 1.0f);
+        d.specularStrength = spec;
+        d.shininess = shininess;
+        auto m = mRender.createMaterial(d);
+        if (m) mOut.materials.push_back(*m);
+        return m;
+    }
+    Entity object(const std::string& name, MeshHandle mesh, MaterialHandle material, glm::vec3 position,
+                  glm::vec3 scale = glm::vec3(1.0f), glm::quat rotation = glm::quat(1, 0, 0, 0)) {
+        Entity e = mScene.createEntity(name);
+        mScene.add(e, Transform{.position = position, .rotation = rotation, .scale = scale});
+        mScene.add(e, Render{.mesh = mesh, .material = material});
+        mOut.entities.push_back(e);
+        return e;
+    }
+
+    HierarchyContext& scene() { return mScene; }
+
+private:
+    HierarchyContext& mScene;
+    RenderContext& mRender;
+    LoadedScene& mOut;
+};
+
+// Returns the error of a failed Result from the enclosing function.
+#define PENUMBRA_TRY(var, expr)                 \
+    auto var = (expr);                          \
+    if (!var) return var.error();
+
+} // namespace penumbra
