@@ -22,6 +22,7 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/LightingProfile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/SceneTargets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/FloorProbe.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ImGuiOverlay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderCompiler.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/CompilerProcess.cpp
@@ -90,6 +91,9 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsSceneRig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/RasterComputeExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/QualityExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/FloorExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ContentExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/FloorModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/SceneReference.cpp
 )
 

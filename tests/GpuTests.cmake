@@ -9,6 +9,7 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/StabilityTests.cpp
   render/DemoSceneTests.cpp
   render/MaterialMapTests.cpp
+  render/FloorProbeTests.cpp
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES

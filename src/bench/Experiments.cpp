@@ -10,6 +10,8 @@ std::unique_ptr<Experiment> makeTonemapExperiment();
 std::unique_ptr<Experiment> makeLightsExperiment();
 std::unique_ptr<Experiment> makeRasterComputeExperiment();
 std::unique_ptr<Experiment> makeQualityExperiment();
+std::unique_ptr<Experiment> makeFloorExperiment();
+std::unique_ptr<Experiment> makeContentExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -20,6 +22,8 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeLightsExperiment());
     out.push_back(makeRasterComputeExperiment());
     out.push_back(makeQualityExperiment());
+    out.push_back(makeFloorExperiment());
+    out.push_back(makeContentExperiment());
     return out;
 }
 

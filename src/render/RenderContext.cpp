@@ -4,6 +4,7 @@
 #include "core/Paths.h"
 #include "penumbra/window/Window.h"
 #include "render/CameraRelative.h"
+#include "render/FloorProbe.h"
 #include "render/FrameResources.h"
 #include "render/LightBuffers.h"
 #include "render/FrameUniformsBuilder.h"
@@ -135,6 +136,7 @@ RenderContext::~RenderContext() {
     if (mFrames) mFrames->waitIdle();
     // Reverse creation order; every member below needs the device.
     mOverlay.reset();
+    mFloorProbe.reset();
     mPostPass.reset();
     mLightBuffers.reset();
     mDeferred.reset();
@@ -234,6 +236,7 @@ RenderStats RenderContext::stats() const {
     s.lightOverflowCells = mLightStats.lightOverflowCells;
     s.lightMaxPerCell = mLightStats.lightMaxPerCell;
     s.lightsPerPixel = mLightStats.lightsPerPixel;
+    for (size_t i = 0; i < s.passCounters.size(); ++i) s.passCounters[i] = mFrames->passCounters()[i];
     return s;
 }
 
@@ -257,6 +260,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mShadowPass->resize(shadowRes);
         mShadowKey = 0;
     }
+    if (capture.passCounters) mFrames->requestCounters();
     std::optional<Frame> frame = mFrames->begin();
     if (!frame) return false;
     const VkExtent2D extent = frame->target.extent;
@@ -338,7 +342,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         transitionImage(cmd, frame->target.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
-    const bool wait = readback.pending() || capture.vertexPositions > 0 || capture.countLights;
+    const bool wait = readback.pending() || capture.vertexPositions > 0 || capture.countLights || capture.passCounters;
     mFrames->end(*frame, wait);
     if (capture.vertexPositions) mCapturedPositions = mFrameResources->capturedPositions(capture.vertexPositions);
     if (capture.display) mCapturedDisplay = readback.display();
@@ -351,6 +355,24 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     }
     mFramesRendered++;
     return true;
+}
+
+Result<RenderContext::FloorTiming> RenderContext::measureFloor(const FloorCase& c, int frames) {
+    if (!mFloorProbe) mFloorProbe = std::make_unique<FloorProbe>(*mDevice, *mResources, *mPipelines);
+    if (Status s = mFloorProbe->prepare(c); !s) return s.error();
+    FloorTiming timing;
+    for (int i = 0; i < frames; ++i) {
+        if (i + 1 == frames) mFrames->requestCounters();
+        std::optional<Frame> frame = mFrames->begin();
+        if (!frame) return Error{"floor: no frame to record into"};
+        mFrames->beginPass(*frame, uint32_t(PassId::Scene));
+        mFloorProbe->record(frame->cmd, c);
+        mFrames->endPass(*frame, uint32_t(PassId::Scene));
+        mFrames->end(*frame, true);
+        timing.ms.push_back(mFrames->passMs()[size_t(PassId::Scene)]);
+    }
+    timing.counters = mFrames->passCounters()[size_t(PassId::Scene)];
+    return timing;
 }
 
 void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const SceneView& view,

@@ -5,7 +5,9 @@
 #include "penumbra/core/MeshData.h"
 #include "penumbra/core/Result.h"
 #include "penumbra/render/LightingProfile.h"
+#include "penumbra/render/FloorCase.h"
 #include "penumbra/render/Material.h"
+#include "penumbra/render/PassCounters.h"
 #include "penumbra/render/ResourceTypes.h"
 #include "penumbra/render/RenderSettings.h"
 #include "penumbra/render/SceneView.h"
@@ -37,6 +39,7 @@ class DeferredLightingPass;
 class LightBuffers;
 struct Frame;
 struct LightPlan;
+class FloorProbe;
 class PostPass;
 class ImGuiOverlay;
 
@@ -76,6 +79,8 @@ struct RenderStats {
     uint32_t lightOverflowCells = 0; // cells over capacity in the last completed frame (they used every light)
     uint32_t lightMaxPerCell = 0;
     double lightsPerPixel = -1.0;    // lights evaluated per pixel in the last counting frame; < 0: none yet
+    // Per pass, of the last frame captured with CaptureRequest::passCounters.
+    std::array<PassCounters, static_cast<size_t>(PassId::Count)> passCounters{};
 };
 
 // What renderFrame() should copy back to the CPU (slow: it waits for the frame to finish).
@@ -85,6 +90,7 @@ struct CaptureRequest {
     bool includeUi = false;
     uint32_t vertexPositions = 0; // read back this many positions written by water_capture.vert
     bool countLights = false;     // count lights evaluated per pixel (RenderStats::lightsPerPixel)
+    bool passCounters = false;    // pipeline statistics per pass (RenderStats::passCounters)
 };
 
 // All Vulkan lives behind this class: device, frames in flight, resources and the fixed pass
@@ -126,6 +132,14 @@ public:
     const Image8& capturedDisplay() const { return mCapturedDisplay; }
     const ImageF& capturedHdr() const { return mCapturedHdr; }
     const std::vector<glm::vec4>& capturedPositions() const { return mCapturedPositions; }
+
+    // Runs one device micro-benchmark (`--bench floor`) in `frames` frames of its own, each
+    // waited for: GPU ms of each frame's probe and the pipeline statistics of the last.
+    struct FloorTiming {
+        std::vector<double> ms;
+        PassCounters counters;
+    };
+    Result<FloorTiming> measureFloor(const FloorCase& c, int frames);
 
     // Recompiles edited shaders and rebuilds the pipelines that use them.
     void reloadChangedShaders();
@@ -174,6 +188,7 @@ private:
     std::unique_ptr<LightBuffers> mLightBuffers;
     LightingProfile mLightingProfile;
     std::unique_ptr<PostPass> mPostPass;
+    std::unique_ptr<FloorProbe> mFloorProbe; // made on first use
     std::unique_ptr<ImGuiOverlay> mOverlay;
     Image8 mCapturedDisplay;
     ImageF mCapturedHdr;

@@ -8,6 +8,15 @@
 
 namespace penumbra {
 
+namespace {
+// In the order vkGetQueryPoolResults returns them (collectCounters).
+constexpr VkQueryPipelineStatisticFlags kCounterBits =
+    VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_VERTICES_BIT | VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_PRIMITIVES_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT;
+} // namespace
+
 FrameLoop::FrameLoop(VulkanDevice& device, GpuResources& resources, Swapchain* swapchain, VkExtent2D headlessExtent,
                      std::function<VkExtent2D()> framebufferSize)
     : mDevice(device), mResources(resources), mSwapchain(swapchain), mFramebufferSize(std::move(framebufferSize)) {
@@ -36,6 +45,14 @@ FrameLoop::FrameLoop(VulkanDevice& device, GpuResources& resources, Swapchain* s
             VK_CHECK(vkCreateQueryPool(dev, &qi, nullptr, &f.queries));
             device.setName(f.queries, VK_OBJECT_TYPE_QUERY_POOL, n + ".timestamps");
         }
+        if (device.pipelineStatisticsSupported()) {
+            VkQueryPoolCreateInfo qi{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                     .queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS,
+                                     .queryCount = kMaxTimedPasses,
+                                     .pipelineStatistics = kCounterBits};
+            VK_CHECK(vkCreateQueryPool(dev, &qi, nullptr, &f.counters));
+            device.setName(f.counters, VK_OBJECT_TYPE_QUERY_POOL, n + ".counters");
+        }
         device.setName(f.pool, VK_OBJECT_TYPE_COMMAND_POOL, n + ".pool");
         device.setName(f.cmd, VK_OBJECT_TYPE_COMMAND_BUFFER, n + ".cmd");
         device.setName(f.fence, VK_OBJECT_TYPE_FENCE, n + ".fence");
@@ -50,6 +67,7 @@ FrameLoop::~FrameLoop() {
     for (FrameData& f : mFrames) {
         mResources.destroyNow(f.offscreen);
         if (f.queries) vkDestroyQueryPool(dev, f.queries, nullptr);
+        if (f.counters) vkDestroyQueryPool(dev, f.counters, nullptr);
         vkDestroySemaphore(dev, f.acquired, nullptr);
         vkDestroyFence(dev, f.fence, nullptr);
         vkDestroyCommandPool(dev, f.pool, nullptr);
@@ -87,6 +105,25 @@ bool FrameLoop::rebuildSwapchain() {
     mSwapchainStale = false;
     mTargetGeneration++;
     return true;
+}
+
+void FrameLoop::requestCounters() { mCountNext = mDevice.pipelineStatisticsSupported(); }
+
+void FrameLoop::collectCounters(FrameData& f) {
+    if (!f.counting) return;
+    f.counting = false;
+    mPassCounters = {};
+    for (uint32_t p = 0; p < kMaxTimedPasses; ++p) {
+        if (!(f.passMask & (1u << p))) continue;
+        uint64_t v[7] = {};
+        const VkResult r = vkGetQueryPoolResults(mDevice.device(), f.counters, p, 1, sizeof(v), v, sizeof(v),
+                                                 VK_QUERY_RESULT_64_BIT);
+        if (r != VK_SUCCESS) continue;
+        // Results come in the order of the VkQueryPipelineStatisticFlagBits set in kCounterBits.
+        mPassCounters[p] = {.vertices = v[0], .primitives = v[1], .vertexShaderInvocations = v[2],
+                            .clippingInvocations = v[3], .clippingPrimitives = v[4],
+                            .fragmentShaderInvocations = v[5], .computeShaderInvocations = v[6], .valid = true};
+    }
 }
 
 void FrameLoop::collectTimestamps(FrameData& f) {
@@ -140,19 +177,25 @@ std::optional<Frame> FrameLoop::begin() {
     VK_CHECK(vkBeginCommandBuffer(f.cmd, &bi));
     f.passMask = 0;
     if (f.queries) vkCmdResetQueryPool(f.cmd, f.queries, 0, 2 * kMaxTimedPasses);
+    f.counting = mCountNext && f.counters;
+    mCountNext = false;
+    if (f.counting) vkCmdResetQueryPool(f.cmd, f.counters, 0, kMaxTimedPasses);
     mInFrame = true;
     return frame;
 }
 
 void FrameLoop::beginPass(const Frame& frame, uint32_t pass) {
     FrameData& f = mFrames[frame.index];
-    if (!f.queries || pass >= kMaxTimedPasses) return;
-    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, f.queries, 2 * pass);
+    if (pass >= kMaxTimedPasses) return;
+    if (f.counting) vkCmdBeginQuery(frame.cmd, f.counters, pass, 0);
+    if (f.queries) vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, f.queries, 2 * pass);
 }
 
 void FrameLoop::endPass(const Frame& frame, uint32_t pass) {
     FrameData& f = mFrames[frame.index];
-    if (!f.queries || pass >= kMaxTimedPasses) return;
+    if (pass >= kMaxTimedPasses) return;
+    if (f.counting) vkCmdEndQuery(frame.cmd, f.counters, pass);
+    if (!f.queries) return;
     vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, f.queries, 2 * pass + 1);
     f.passMask |= 1u << pass;
 }
@@ -191,6 +234,7 @@ void FrameLoop::end(Frame& frame, bool waitForCompletion) {
     if (waitForCompletion) {
         VK_CHECK(vkWaitForFences(mDevice.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
         collectTimestamps(f);
+        collectCounters(f);
         f.passMask = 0;
     }
     mCurrent = (mCurrent + 1) % kFramesInFlight;

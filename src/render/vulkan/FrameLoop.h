@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "penumbra/render/PassCounters.h"
 #include "render/vulkan/GpuResources.h"
 
 #include <array>
@@ -58,6 +59,10 @@ public:
     void endPass(const Frame& frame, uint32_t pass);
     // GPU milliseconds per pass of the most recently completed frame (negative: not measured).
     const std::array<double, kMaxTimedPasses>& passMs() const { return mPassMs; }
+    // The next begin()'s frame also counts, per timed pass, what the pipeline stages processed
+    // (where the device has pipeline statistics); read them after a frame ended with a wait.
+    void requestCounters();
+    const std::array<PassCounters, kMaxTimedPasses>& passCounters() const { return mPassCounters; }
     VkExtent2D targetExtent() const;
     VkFormat targetFormat() const;
     void resizeHeadless(VkExtent2D extent);
@@ -72,12 +77,15 @@ private:
         VkFence fence = VK_NULL_HANDLE;
         VkSemaphore acquired = VK_NULL_HANDLE;
         VkQueryPool queries = VK_NULL_HANDLE;
+        VkQueryPool counters = VK_NULL_HANDLE; // pipeline statistics, one query per pass
         uint32_t passMask = 0;
+        bool counting = false;
         bool submitted = false;
         Graveyard graveyard;
         GpuImage offscreen;
     };
     void collectTimestamps(FrameData& f);
+    void collectCounters(FrameData& f);
     void createOffscreen(VkExtent2D extent);
     bool rebuildSwapchain();
 
@@ -87,6 +95,8 @@ private:
     std::function<VkExtent2D()> mFramebufferSize;
     std::array<FrameData, kFramesInFlight> mFrames;
     std::array<double, kMaxTimedPasses> mPassMs{};
+    std::array<PassCounters, kMaxTimedPasses> mPassCounters{};
+    bool mCountNext = false;
     uint32_t mCurrent = 0;
     uint64_t mFrameNumber = 0;
     uint64_t mTargetGeneration = 1;

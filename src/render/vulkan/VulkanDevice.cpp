@@ -255,6 +255,8 @@ void VulkanDevice::createLogicalDevice() {
     features.features.depthClamp = supported.depthClamp;
     features.features.vertexPipelineStoresAndAtomics = supported.vertexPipelineStoresAndAtomics;
     features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
+    features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
+    mPipelineStatistics = supported.pipelineStatisticsQuery == VK_TRUE;
     std::vector<const char*> exts;
     if (mSurface) exts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     VkDeviceCreateInfo ci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,

@@ -47,6 +47,7 @@ public:
     const PhysicalDeviceInfo& info() const { return mInfo; }
     float timestampPeriodNs() const { return mProperties.limits.timestampPeriod; }
     bool timestampsSupported() const { return mTimestamps; }
+    bool pipelineStatisticsSupported() const { return mPipelineStatistics; }
     bool formatSupports(VkFormat format, VkFormatFeatureFlags features) const;
 
     uint64_t validationMessageCount() const { return mValidationMessages.load(); }
@@ -81,6 +82,7 @@ private:
     PhysicalDeviceInfo mInfo;
     bool mDebugUtils = false;
     bool mTimestamps = false;
+    bool mPipelineStatistics = false;
     std::atomic<uint64_t> mValidationMessages{0};
     PFN_vkSetDebugUtilsObjectNameEXT mSetObjectName = nullptr;
 };
