@@ -9,6 +9,7 @@ packages=(
   libvulkan-dev vulkan-tools mesa-vulkan-drivers vulkan-validationlayers
   libimgui-dev libstb-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev
   xvfb xauth assimp-testmodels gnuplot-nox
+  libembree-dev libtbb-dev libopenexr-dev
 )
 
 missing=()
