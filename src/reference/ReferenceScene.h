@@ -10,11 +10,17 @@
 
 namespace penumbra {
 
+// Which BRDF the path tracer evaluates; ReferenceRenderer always shades Blinn-Phong.
+enum class MaterialModel { BlinnPhong, MetallicRoughness };
+
 struct ReferenceMaterial {
-    glm::vec3 albedo{0.8f}; // linear
+    glm::vec3 albedo{0.8f}; // linear; the base colour for MetallicRoughness
     float specular = 0.5f;  // Blinn-Phong specular strength
     float shininess = 32.0f;
     float emissive = 0.0f;  // adds albedo * emissive
+    MaterialModel model = MaterialModel::BlinnPhong;
+    float metallic = 0.0f;  // MetallicRoughness only, 0..1
+    float roughness = 0.5f; // MetallicRoughness only: perceptual roughness 0..1 (alpha = roughness^2)
 };
 
 // Triangle mesh; counter-clockwise front faces as the GPU culls them (after `world`, so a
@@ -44,6 +50,9 @@ struct ReferenceSun {
     glm::vec3 toSun{0.0f, 1.0f, 0.0f}; // unit vector toward the sun
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
+    // Path tracer only: the sun is a disc of this angular diameter, as bright as the point sun
+    // on a surface facing it; 0 is a direction (ReferenceRenderer's hard sun).
+    float angularDiameterDeg = 0.53f;
 };
 
 // Radiance color * intensity * attenuation(d), with

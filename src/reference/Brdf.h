@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The path tracer's reflection models, written from their definitions:
+// - MetallicRoughness: Lambert (1 - metallic) * baseColor / pi plus Filament's specular lobe
+//   D * V * F with GGX D, height-correlated Smith V and Schlick F (f0 = 0.04 for dielectrics,
+//   baseColor for metals, f90 = 1); alpha = roughness^2, roughness clamped to at least 0.045.
+// - BlinnPhong: albedo / pi plus specular * (s + 8) / (8 pi) * (N.H)^s, the energy-normalised
+//   form of the seed's model: each lobe alone reflects at most what it receives, the sum does
+//   while albedo + specular <= 1.
+// Directions are unit vectors pointing away from the surface; f is 0 unless both lie above the
+// shading normal.
+#include "reference/ReferenceScene.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+
+namespace penumbra {
+
+struct BrdfSample {
+    glm::vec3 wi{0.0f};
+    glm::vec3 weight{0.0f}; // f * cos(theta_i) / pdf
+    float pdf = 0.0f;       // solid angle density of wi under sample()
+};
+
+class Brdf {
+public:
+    explicit Brdf(const ReferenceMaterial& material);
+
+    glm::vec3 eval(glm::vec3 n, glm::vec3 wo, glm::vec3 wi) const;
+    // Density of sample() producing wi.
+    float pdf(glm::vec3 n, glm::vec3 wo, glm::vec3 wi) const;
+    // Picks the diffuse or the specular lobe, then a direction from it; nullopt when the
+    // direction falls below the surface or carries nothing.
+    std::optional<BrdfSample> sample(glm::vec3 n, glm::vec3 wo, glm::vec3 u) const;
+
+private:
+    float specularDensity(float nh, float woh) const; // pdf of wi through the half vector
+    glm::vec3 specular(float nl, float nv, float nh, float vh) const;
+
+    MaterialModel mModel;
+    glm::vec3 mDiffuse{0.0f}; // reflectance; f_d = mDiffuse / pi
+    glm::vec3 mF0{0.0f};      // MetallicRoughness
+    float mAlpha = 1.0f;      // MetallicRoughness
+    float mStrength = 0.0f;   // BlinnPhong specular
+    float mExponent = 1.0f;   // BlinnPhong shininess
+    float mSpecularChance = 0.0f;
+};
+
+} // namespace penumbra
