@@ -69,6 +69,8 @@ penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference SOURCES
   reference/BvhTests.cpp
   reference/ReferenceRendererTests.cpp
   reference/ImageMetricsTests.cpp
+  reference/PathTracerTests.cpp
+  reference/ExrWriterTests.cpp
 )
 
 include(${CMAKE_CURRENT_LIST_DIR}/GpuTests.cmake)
