@@ -71,6 +71,7 @@ penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference SOURCES
   reference/ImageMetricsTests.cpp
   reference/PathTracerTests.cpp
   reference/ExrWriterTests.cpp
+  reference/BrdfTests.cpp
 )
 
 include(${CMAKE_CURRENT_LIST_DIR}/GpuTests.cmake)
