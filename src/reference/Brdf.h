@@ -5,9 +5,10 @@
 //   D * V * F with GGX D, height-correlated Smith V and Schlick F (f0 = 0.04 for dielectrics,
 //   baseColor for metals, f90 = 1); alpha = roughness^2, roughness clamped to at least 0.045.
 // - BlinnPhong: albedo / pi plus specular * (s + 8) / (8 pi) * (N.H)^s, the usual normalised
-//   form of the seed's model. The factor is approximate: the lobe's directional albedo peaks at
-//   normal view at 1.0625 (s = 4), 1.046 (s = 32), 1.0075 (s = 256), and is lower at the oblique
-//   views tested (cos 0.7, 0.3; tests/reference/BrdfTests.cpp); so the material reflects at most what it receives while albedo + 1.0625 specular <= 1.
+//   form of the seed's model. The factor is approximate: at normal view the lobe's directional
+//   albedo is 1.0625 (s = 4), 1.046 (s = 32), 1.0075 (s = 256), at most 1.0752 (s = 8.8), and
+//   it is lower at the oblique views tested (tests/reference/BrdfTests.cpp). So the material
+//   reflects at most what it receives while albedo + 1.0752 * specular <= 1.
 // Directions are unit vectors pointing away from the surface; f is 0 unless both lie above the
 // shading normal.
 #include "reference/ReferenceScene.h"

@@ -73,8 +73,8 @@ TEST(BrdfTest, LambertReflectsItsAlbedo) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(a.sampled[c], m.albedo[c], 1e-5f);
 }
 
-// The (s + 8) / (8 pi) lobe is not exactly normalised: it reflects up to 6% more than it
-// receives at normal view for small s (1.0625 at s = 4, 1.046 at s = 32), less at grazing view.
+// The (s + 8) / (8 pi) lobe is not exactly normalised: at normal view it reflects up to 7.5%
+// more than it receives (1.0625 at s = 4, 1.046 at s = 32; the maximum 1.0752 is at s = 8.8).
 TEST(BrdfTest, NormalisedBlinnPhongSamplesConsistentlyAndMatchesItsClosedForm) {
     for (float shininess : {4.0f, 32.0f, 256.0f}) {
         ReferenceMaterial m;
@@ -85,7 +85,7 @@ TEST(BrdfTest, NormalisedBlinnPhongSamplesConsistentlyAndMatchesItsClosedForm) {
         const double expected = blinnPhongNormalAlbedo(shininess);
         std::printf("shininess %.0f: closed form at normal view %.4f\n", shininess, expected);
         EXPECT_NEAR(albedo[0], expected, 0.01 * expected);
-        EXPECT_LE(expected, 1.0625 + 1e-9);
+        EXPECT_LE(expected, 1.0753);
         EXPECT_LT(albedo[1], albedo[0]);
         EXPECT_LT(albedo[2], 1.0);
     }
