@@ -129,6 +129,9 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
             ng = -ng;
             n = -n;
         }
+        // An interpolated normal facing away from the viewer (near silhouettes of coarse
+        // meshes) would make every BRDF value 0; the geometric normal stands in for it there.
+        if (!(glm::dot(n, wo) > 0.0f)) n = ng;
         const Brdf brdf(material);
 
         // Next-event estimation: the sun, then every point and spot light.
