@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -211,6 +212,103 @@ TEST(PathTracerTest, PointLightOnDiffusePlaneMatchesReferenceRendererAndFormula)
     EXPECT_GT(compared, 600);
     EXPECT_LE(worstOld, 1e-4);
     EXPECT_LE(worstFormula, 1e-4);
+}
+
+// As above for a spot light: times smoothstep(cosOuter, cosInner, cos off the axis).
+TEST(PathTracerTest, SpotLightOnDiffusePlaneMatchesFormula) {
+    ReferenceScene scene;
+    scene.sun.intensity = 0.0f;
+    scene.ambient = glm::vec3(0.0f);
+    const glm::vec3 albedo(0.6f);
+    scene.planes.push_back({0.0f, diffuse(albedo), true});
+    SpotLight spot;
+    spot.position = {0.0f, 2.0f, -1.0f};
+    spot.direction = glm::normalize(glm::vec3(0.2f, -1.0f, 0.1f));
+    spot.intensity = 5.0f;
+    spot.range = 9.0f;
+    spot.cosInner = 0.95f;
+    spot.cosOuter = 0.8f;
+    scene.spotLights.push_back(spot);
+    analytic::setCamera(scene, {0.0f, 3.0f, 3.0f}, {0.0f, 0.0f, -1.0f}, 50.0f, 1.0f);
+    const uint32_t w = 40, h = 40;
+    const auto tracer = makeTracer(scene);
+    ASSERT_TRUE(tracer);
+    PathTracerOptions o = options(w, h, 1);
+    o.jitter = false;
+    const PathTracedImage traced = tracer->render(o);
+    int inside = 0, edge = 0;
+    double worst = 0.0;
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            const analytic::Ray r = analytic::pixelRay(scene, x, y, w, h);
+            const glm::dvec3 p = r.origin + *analytic::groundHit(r, 0.0) * r.direction;
+            const glm::dvec3 toLight = glm::dvec3(spot.position) - p;
+            const double d = glm::length(toLight), ndl = toLight.y / d;
+            const double c = glm::dot(glm::dvec3(spot.direction), -toLight / d);
+            const double k = std::clamp((c - spot.cosOuter) / (spot.cosInner - spot.cosOuter), 0.0, 1.0);
+            const double expected = albedo.r * spot.intensity * pointAttenuation(float(d), spot.range) * ndl *
+                                    k * k * (3.0 - 2.0 * k);
+            const double actual = traced.mean.at(x, y).r;
+            if (expected == 0.0) {
+                EXPECT_EQ(actual, 0.0);
+                continue;
+            }
+            (k < 1.0 ? edge : inside)++;
+            worst = std::max(worst, std::abs(actual - expected) / expected);
+        }
+    std::printf("%d pixels inside the inner cone, %d between the cones, worst relative error %.3g\n", inside, edge,
+                worst);
+    EXPECT_GT(inside, 20);
+    EXPECT_GT(edge, 20);
+    EXPECT_LE(worst, 5e-4); // float hit points on the steep edge of the cone: 1.5e-4 seen
+}
+
+// An emissive sphere of radiance Le lights a diffuse plane with irradiance pi Le sin^2(alpha)
+// cos(theta) (alpha its angular radius, theta its centre's angle off the normal, while the whole
+// sphere is above the horizon), found only by BRDF sampling: the per-pixel z-scores have mean
+// about 0 and mean square about 1.
+TEST(PathTracerTest, EmissiveSphereLightsPlaneAsItsSolidAngleSays) {
+    ReferenceScene scene;
+    scene.sun.intensity = 0.0f;
+    scene.ambient = glm::vec3(0.0f);
+    const glm::vec3 albedo(0.5f);
+    scene.planes.push_back({0.0f, diffuse(albedo), true});
+    ReferenceMaterial lamp = diffuse(glm::vec3(1.0f));
+    lamp.emissive = 2.0f;
+    const glm::dvec3 centre(0.0, 2.0, 0.0);
+    scene.spheres.push_back({glm::vec3(centre), 1.0f, lamp, true});
+    analytic::setCamera(scene, {0.0f, 0.6f, 5.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 1.0f);
+    const uint32_t w = 32, h = 32;
+    const auto tracer = makeTracer(scene);
+    ASSERT_TRUE(tracer);
+    PathTracerOptions o = options(w, h, 64);
+    o.jitter = false;
+    o.maxDepth = 1; // light straight from the lamp, not from the lamp's reflection of the plane
+    const PathTracedImage traced = tracer->render(o);
+    double sumZ = 0.0, sumZ2 = 0.0;
+    int compared = 0;
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            const analytic::Ray r = analytic::pixelRay(scene, x, y, w, h);
+            const std::optional<double> tg = analytic::groundHit(r, 0.0);
+            if (!tg || analytic::sphereHit(r, centre, 1.0)) continue;
+            const glm::dvec3 p = r.origin + *tg * r.direction, toCentre = centre - p;
+            const double dist = glm::length(toCentre), sinAlpha = 1.0 / dist, cosTheta = toCentre.y / dist;
+            if (std::acos(cosTheta) + std::asin(sinAlpha) >= M_PI / 2.0) continue;
+            const double expected = albedo.r * lamp.emissive * sinAlpha * sinAlpha * cosTheta;
+            const double se = traced.standardError.at(x, y).r;
+            if (!(se > 0.0)) continue;
+            const double z = (traced.mean.at(x, y).r - expected) / se;
+            sumZ += z;
+            sumZ2 += z * z;
+            ++compared;
+        }
+    const double meanZ = sumZ / compared, meanZ2 = sumZ2 / compared;
+    std::printf("%d pixels: mean z %.3f, mean z^2 %.3f\n", compared, meanZ, meanZ2);
+    EXPECT_GT(compared, 200);
+    EXPECT_LT(std::abs(meanZ), 4.0 / std::sqrt(double(compared)));
+    EXPECT_GT(meanZ2, 0.7);
+    EXPECT_LT(meanZ2, 1.4);
 }
 
 // Everything at once: meshes, spheres, a plane, a disc sun, point and spot lights, a sky gradient,
