@@ -463,6 +463,36 @@ TEST(PathTracerTest, EmbreeHitDistancesMatchTheBvh) {
     EXPECT_LE(occlusionMismatches, kRays / 2000);
 }
 
+// Rays from outside aimed exactly at the vertices and edge midpoints of a closed convex mesh
+// must hit it (no leaks through shared edges with RTC_SCENE_FLAG_ROBUST).
+TEST(PathTracerTest, EmbreeDoesNotLeakThroughSharedEdgesAndVertices) {
+    ReferenceScene scene;
+    const glm::mat4 world = glm::rotate(glm::mat4(1.0f), 0.4f, glm::normalize(glm::vec3(1.0f, 1.0f, 0.3f)));
+    scene.meshes.push_back({makeUvSphere(1.0f, 32, 16), world, {}, true});
+    Result<std::unique_ptr<EmbreeScene>> embree = EmbreeScene::create(scene, kThreads);
+    ASSERT_TRUE(embree) << embree.error().message;
+    const MeshData& mesh = scene.meshes[0].mesh;
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    int shots = 0, leaks = 0;
+    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 a = mesh.vertices[mesh.indices[i + k]].position;
+            const glm::vec3 b = mesh.vertices[mesh.indices[i + (k + 1) % 3]].position;
+            for (const glm::vec3 local : {a, 0.5f * (a + b)}) {
+                const glm::vec3 target(world * glm::vec4(local, 1.0f));
+                const glm::vec3 origin = 4.0f * glm::normalize(glm::vec3(unit(random), unit(random), unit(random)) + 1e-3f);
+                const glm::vec3 d = glm::normalize(target - origin);
+                if (glm::dot(d, glm::normalize(target)) > -0.2f) continue; // grazing or from behind
+                ++shots;
+                if (!(*embree)->intersect({origin, d}, 0.0f, 100.0f)) ++leaks;
+            }
+        }
+    std::printf("%d rays at vertices and edge midpoints, %d leaks\n", shots, leaks);
+    EXPECT_GT(shots, 1000);
+    EXPECT_EQ(leaks, 0);
+}
+
 TEST(PathTracerTest, EmbreeSceneReportsSurfaceData) {
     ReferenceScene scene;
     scene.meshes.push_back({makeCube(2.0f), glm::mat4(1.0f), diffuse(glm::vec3(0.2f)), true});
