@@ -33,7 +33,8 @@ struct SurfaceHit {
 };
 
 // Holds the Embree device and scenes; queries are const and safe to call from many threads.
-// Move-only; the scene data is copied, so `scene` may die after create().
+// Neither copied nor moved (create() hands it out in a unique_ptr); the scene data is copied,
+// so `scene` may die after create().
 class EmbreeScene {
 public:
     // Fails with Embree's error message (device creation, geometry or build errors). `threads`
