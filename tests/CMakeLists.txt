@@ -65,7 +65,7 @@ penumbra_add_test(NAME penumbra_app_tests LIBS penumbra_engine SOURCES
   app/CommandLineTests.cpp
 )
 
-penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference SOURCES
+penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference OpenEXR::OpenEXR SOURCES
   reference/BvhTests.cpp
   reference/ReferenceRendererTests.cpp
   reference/ImageMetricsTests.cpp

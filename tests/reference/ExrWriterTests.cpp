@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "reference/ExrWriter.h"
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -41,6 +45,23 @@ TEST(ExrWriter, WritesAnOpenExrFileWithTheErrorLayer) {
     text << std::ifstream(path, std::ios::binary).rdbuf();
     EXPECT_NE(text.str().find("stderr.Y"), std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+
+    // Read back through OpenEXR itself: every value survives exactly.
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    ASSERT_EQ(window.max.x - window.min.x + 1, 8);
+    ASSERT_EQ(window.max.y - window.min.y + 1, 4);
+    std::vector<float> red(32), errorY(32);
+    Imf::FrameBuffer frame;
+    frame.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(red.data()), sizeof(float), 8 * sizeof(float)));
+    frame.insert("stderr.Y",
+                 Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(errorY.data()), sizeof(float), 8 * sizeof(float)));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    for (size_t i = 0; i < 32; ++i) {
+        EXPECT_EQ(red[i], image.rgba[4 * i]);
+        EXPECT_EQ(errorY[i], error.rgba[4 * i + 3]);
+    }
     std::filesystem::remove_all(path.parent_path().parent_path().parent_path());
 }
 
