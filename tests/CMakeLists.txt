@@ -65,11 +65,18 @@ penumbra_add_test(NAME penumbra_app_tests LIBS penumbra_engine SOURCES
   app/CommandLineTests.cpp
 )
 
-penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference SOURCES
+penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference OpenEXR::OpenEXR SOURCES
   reference/BvhTests.cpp
   reference/ReferenceRendererTests.cpp
   reference/ImageMetricsTests.cpp
+  reference/PathTracerTests.cpp
+  reference/ExrWriterTests.cpp
+  reference/BrdfTests.cpp
+  reference/ReferenceCacheTests.cpp
 )
+# Not a test: times the path tracer on a copy of the default scene (see the file's header).
+add_executable(penumbra_pathtracer_bench reference/PathTracerBench.cpp)
+target_link_libraries(penumbra_pathtracer_bench PRIVATE penumbra_reference penumbra_warnings)
 
 include(${CMAKE_CURRENT_LIST_DIR}/GpuTests.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/fuzz/Replay.cmake)
