@@ -10,6 +10,7 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/DemoSceneTests.cpp
   render/MaterialMapTests.cpp
   render/FloorProbeTests.cpp
+  render/FrustumCullingTests.cpp
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES

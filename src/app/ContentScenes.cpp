@@ -91,4 +91,28 @@ Status buildShapesScene(SceneBuilder& b, LoadedScene& out) {
     return {};
 }
 
+Status buildGridScene(SceneBuilder& b, LoadedScene& out) {
+    constexpr int kSide = 256;
+    constexpr float kCell = 2.0f;
+    PENUMBRA_TRY(plane, b.mesh(makePlane(kSide * kCell + 4.0f, kSide * kCell + 4.0f, 1), "ground"));
+    PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
+    PENUMBRA_TRY(ground, b.material("ground", {0.4f, 0.4f, 0.37f}, 0.1f, 16.0f));
+    PENUMBRA_TRY(stone, b.material("stone", {0.7f, 0.68f, 0.62f}, 0.2f, 16.0f));
+    b.object("Ground", *plane, *ground, {0, 0, 0});
+    for (int i = 0; i < kSide; ++i)
+        for (int j = 0; j < kSide; ++j) {
+            const float h = 0.5f + float((i * 7 + j * 13) % 5) * 0.3f;
+            b.object("Cube", *cube, *stone, {(float(i) - kSide / 2 + 0.5f) * kCell, 0.5f * h, (float(j) - kSide / 2 + 0.5f) * kCell},
+                     glm::vec3(1.0f, h, 1.0f));
+        }
+    const float corner = -0.5f * kSide * kCell;
+    // Over one corner, looking down into it: a few hundred of the cubes are in view.
+    out.focus = {corner + 24.0f, 0.0f, corner + 24.0f};
+    out.distance = 30.0f;
+    out.yawDeg = 45.0f;
+    out.pitchDeg = -45.0f;
+    out.settings = {{"sun.elevation", "45"}, {"sun.azimuth", "30"}};
+    return {};
+}
+
 } // namespace penumbra

@@ -27,5 +27,9 @@ Status buildEngineScene(SceneBuilder& b, LoadedScene& out, HierarchyContext& sce
 // `shapes53k`: 53,120 triangles in 12 meshes with normals only (no textures): a terrain patch
 // and 11 lumpy spheres of 4,480 triangles, framed as the sample frames its scene.
 Status buildShapesScene(SceneBuilder& b, LoadedScene& out);
+// `grid65k` (built by name, not listed: `--bench content` uses it): 65,536 cubes, one entity and
+// one draw each, on a 256 x 256 grid of 2 m cells, seen from one corner so that most are
+// outside the view.
+Status buildGridScene(SceneBuilder& b, LoadedScene& out);
 
 } // namespace penumbra

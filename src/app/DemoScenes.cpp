@@ -231,6 +231,7 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     else if (name == "hierarchy") s = buildOrrery(b, out);
     else if (name == "lights") s = buildLights(b, out);
     else if (name == "shapes53k") s = buildShapesScene(b, out);
+    else if (name == "grid65k") s = buildGridScene(b, out);
     else if (name == "engine" || name == "models") {
         Log quiet;
         quiet.setEchoLevel(LogLevel::Error);

@@ -41,6 +41,7 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
               "cheapest shadow settings meeting the scene's accuracy budget, from this device's quality profile");
 
     r.addBool("sky.enabled", &s.sky.enabled, "draw the sky");
+    r.addBool("render.frustumCulling", &s.frustumCulling, "skip draws outside the camera's view (same image)");
     r.addFloat("sky.sunDiscSize", &s.sky.sunDiscDegrees, 0.05f, 10.0f, "angular radius of the sun disc in degrees");
     r.addFloat("sky.sunDiscScale", &s.sky.sunDiscScale, 0.0f, 1000.0f, "sun disc brightness");
     r.addFloat("sky.glow", &s.sky.glowStrength, 0.0f, 100.0f, "glow around the sun");

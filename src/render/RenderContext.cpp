@@ -6,6 +6,7 @@
 #include "render/CameraRelative.h"
 #include "render/FloorProbe.h"
 #include "render/FrameResources.h"
+#include "render/Frustum.h"
 #include "render/LightBuffers.h"
 #include "render/FrameUniformsBuilder.h"
 #include "render/LightPlan.h"
@@ -227,6 +228,7 @@ RenderStats RenderContext::stats() const {
     s.deviceMemoryReserved = mem.reservedBytes;
     s.deviceMemoryUsed = mem.usedBytes;
     s.drawCalls = mDrawCalls;
+    s.drawsCulled = mDrawsCulled;
     s.shadowRenders = mShadowRenders;
     s.shaderCacheHits = mShaders->cacheHits();
     s.shaderCompiles = mShaders->compiles();
@@ -323,7 +325,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mShadowPass->record(cmd, drawn, *mManager, frameSet, mDrawCalls);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
     }
-    recordScene(*frame, plan, drawn, settings, shadowsOn, capture.countLights);
+    recordScene(*frame, plan, visibleDraws(drawn, settings.frustumCulling), settings, shadowsOn, capture.countLights);
     LightBuffers::recordHostRead(cmd);
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
     mPostPass->record(cmd, frame->target, settings.post);
@@ -355,6 +357,30 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     }
     mFramesRendered++;
     return true;
+}
+
+SceneView RenderContext::visibleDraws(const SceneView& view, bool cull) {
+    mDrawsCulled = 0;
+    if (!cull) return view;
+    SceneView seen = view;
+    seen.draws.clear();
+    const Frustum frustum(view.proj * view.view);
+    for (const DrawItem& d : view.draws) {
+        const GpuMesh* mesh = mManager->mesh(d.mesh);
+        const GpuMaterial* material = mManager->material(d.material);
+        // Only scene.vert is known to leave vertices where the mesh's bounds put them (water.vert
+        // displaces them); anything else is drawn.
+        if (mesh && material && material->desc.vertexShader == "scene.vert") {
+            glm::vec3 lo, hi;
+            transformBounds(d.world, mesh->boundsMin, mesh->boundsMax, lo, hi);
+            if (!frustum.intersects(lo, hi)) {
+                mDrawsCulled++;
+                continue;
+            }
+        }
+        seen.draws.push_back(d);
+    }
+    return seen;
 }
 
 Result<RenderContext::FloorTiming> RenderContext::measureFloor(const FloorCase& c, int frames) {

@@ -69,6 +69,7 @@ struct RenderStats {
     uint64_t deviceMemoryReserved = 0; // bytes in device-memory blocks
     uint64_t deviceMemoryUsed = 0;
     uint64_t drawCalls = 0;
+    uint32_t drawsCulled = 0; // of the last frame: scene draws outside the camera's frustum
     uint64_t shadowRenders = 0; // frames whose shadow map was (re)rendered
     uint64_t shaderCacheHits = 0;
     uint64_t shaderCompiles = 0;
@@ -165,6 +166,8 @@ private:
     Status init();
     void captureImages(const CaptureRequest& capture);
     // Records the passes between the shadow map and post processing for the frame's light pipeline.
+    // The draws of `view` the camera can see (all of them with culling off); counts the rest.
+    SceneView visibleDraws(const SceneView& view, bool cull);
     void recordScene(const Frame& frame, const LightPlan& plan, const SceneView& view, const RenderSettings& settings,
                      bool shadowsOn, bool countLights);
 
@@ -195,6 +198,7 @@ private:
     std::vector<glm::vec4> mCapturedPositions;
     uint64_t mFramesRendered = 0;
     uint64_t mDrawCalls = 0;
+    uint32_t mDrawsCulled = 0;
     uint64_t mShadowRenders = 0;
     uint64_t mShadowKey = 0; // what the current shadow map shows; 0 = nothing valid
     uint32_t mCellCapacity = 64;

@@ -81,6 +81,8 @@ struct RenderSettings {
     // Pick the cheapest shadow settings that meet the scene's accuracy budget on this device,
     // from the quality profile (resources/profiles/quality.json, `--bench quality --save-profile`).
     bool qualityAuto = false;
+    // Skip the scene's draws whose bounds lie outside the camera's frustum (the image is the same).
+    bool frustumCulling = true;
     int debugView = static_cast<int>(DebugView::None);
     bool vsync = true;
 };

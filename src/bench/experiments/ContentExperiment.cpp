@@ -9,6 +9,8 @@
 #include "bench/FloorModel.h"
 #include "penumbra/hierarchy/Components.h"
 
+#include <vector>
+
 namespace penumbra {
 namespace {
 
@@ -18,8 +20,12 @@ public:
     std::string description() const override {
         return "engine (121k triangles) and shapes53k scenes: each pass against its floor (--bench floor's unit costs)";
     }
-    std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool) const override {
-        return {{{"x.scene", "shapes53k"}}, {{"x.scene", "engine"}}};
+    std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const override {
+        std::vector<std::vector<std::pair<std::string, std::string>>> out;
+        for (const char* scene : quick ? std::vector<const char*>{"shapes53k"}
+                                       : std::vector<const char*>{"shapes53k", "engine", "grid65k"})
+            for (const char* cull : {"true", "false"}) out.push_back({{"x.scene", scene}, {"render.frustumCulling", cull}});
+        return out;
     }
     Status setUp(BenchContext& c) override {
         auto units = measureUnitCosts(c.render(), c.width(), c.height(), c.options().quick);
@@ -29,10 +35,12 @@ public:
     }
     Status run(BenchContext& c, BenchRow& row) override {
         const std::string scene = c.caseValue("x.scene", "shapes53k");
-        release(c);
-        auto loaded = buildDemoScene(scene, c.scene(), c.render(), &c.settings().water);
-        if (!loaded) return loaded.error();
-        mLoaded = std::move(*loaded);
+        if (scene != mLoaded.name) release(c);
+        if (mLoaded.entities.empty()) {
+            auto loaded = buildDemoScene(scene, c.scene(), c.render(), &c.settings().water);
+            if (!loaded) return loaded.error();
+            mLoaded = std::move(*loaded);
+        }
         for (const auto& [key, value] : mLoaded.settings) (void)c.set(key, value);
         RenderSettings& settings = c.settings();
         settings.shadow.cacheStatic = false;
@@ -70,6 +78,7 @@ public:
         const double sceneMs = row.gpuMedianMs[size_t(PassId::Scene)];
         const double postMs = row.gpuMedianMs[size_t(PassId::Post)];
         row.metrics = {{"draws", double(all.drawCalls - drawsBefore)},
+                       {"draws_culled", double(all.drawsCulled)},
                        {"shadow_triangles", double(shadow.primitives)},
                        {"shadow_vertices_shaded", double(shadow.vertexShaderInvocations)},
                        {"shadow_fragments", double(shadow.fragmentShaderInvocations)},
@@ -95,6 +104,7 @@ public:
 private:
     void release(BenchContext& c) {
         if (!mLoaded.entities.empty()) releaseScene(mLoaded, c.scene(), c.render());
+        mLoaded = LoadedScene{};
     }
     UnitCosts mUnits;
     LoadedScene mLoaded;
