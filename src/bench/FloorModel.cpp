@@ -25,6 +25,7 @@ double units(const FloorCase& c) {
     case FloorKind::ColorLayers: return double(c.count) * pixels;
     case FloorKind::Fetches: return double(c.count) * pixels;
     case FloorKind::LoadColor: return pixels * (c.format == FloorFormat::Rgba16f ? 8.0 : 4.0);
+    case FloorKind::Draws: return double(c.count);
     }
     return 1.0;
 }
@@ -32,7 +33,7 @@ double units(const FloorCase& c) {
 } // namespace
 
 std::string describe(const FloorCase& c) {
-    static const char* kinds[] = {"vertices", "triangles", "culled", "depth", "colour", "fetches", "load"};
+    static const char* kinds[] = {"vertices", "triangles", "culled", "depth", "colour", "fetches", "load", "draws"};
     static const char* formats[] = {"position", "full", "d16", "d32", "rgba16f", "rgba8"};
     return std::string(kinds[int(c.kind)]) + "." + formats[int(c.format)];
 }
@@ -55,6 +56,7 @@ std::vector<FloorCase> floorCases(uint32_t width, uint32_t height, bool quick) {
     pair(FloorKind::Fetches, FloorFormat::D16, 1, 1 + 3 * big);
     pair(FloorKind::Fetches, FloorFormat::Rgba16f, 1, 1 + 3 * big);
     pair(FloorKind::Fetches, FloorFormat::Rgba8, 1, 1 + 3 * big);
+    pair(FloorKind::Draws, FloorFormat::D16, 100 * big, 300 * big);
     out.push_back({FloorKind::ColorLayers, FloorFormat::Rgba16f, 1, width, height}); // LoadColor's base
     out.push_back({FloorKind::LoadColor, FloorFormat::Rgba16f, 1, width, height});
     return out;
@@ -89,6 +91,7 @@ UnitCosts unitCostsFrom(const std::vector<FloorSample>& samples) {
     u.colourFragment = slope(FloorKind::ColorLayers, FloorFormat::Rgba16f);
     u.gatherD16 = slope(FloorKind::Fetches, FloorFormat::D16);
     u.fetchRgba16f = slope(FloorKind::Fetches, FloorFormat::Rgba16f);
+    u.draw = slope(FloorKind::Draws, FloorFormat::D16);
     const FloorSample* flat = nullptr;
     const FloorSample* load = nullptr;
     for (const FloorSample& s : samples) {
@@ -115,7 +118,7 @@ double passFloorMs(const UnitCosts& u, const PassCounters& counters, const PassS
     const double setup = triangles * ((1.0 - shape.culledShare) * u.triangle + shape.culledShare * u.culledTriangle);
     const double fragments =
         double(counters.fragmentShaderInvocations) * shape.fragmentCost + shape.depthOnlyFragments * u.depthFragment;
-    return (vertices + setup + fragments) * 1e-6;
+    return (vertices + setup + fragments + shape.draws * u.draw) * 1e-6;
 }
 
 } // namespace penumbra

@@ -25,6 +25,7 @@ struct UnitCosts {
     double gatherD16 = 0.0;      // per comparison textureGather of a 2048^2 D16 map
     double fetchRgba16f = 0.0;   // per nearest fetch of a 2048^2 RGBA16F texture
     double loadByte = 0.0;       // per byte of an attachment loaded before drawing (loadOp LOAD)
+    double draw = 0.0;           // per draw call of one triangle (push constants, draw)
 };
 
 struct FloorSample {
@@ -49,6 +50,7 @@ struct PassShape {
     double culledShare = 0.0;
     double fragmentCost = 0.0;
     double depthOnlyFragments = 0.0;
+    double draws = 0.0; // draw calls the pass records
 };
 double passFloorMs(const UnitCosts& u, const PassCounters& counters, const PassShape& shape);
 

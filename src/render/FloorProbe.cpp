@@ -27,7 +27,7 @@ struct Push {
 
 bool isDepthTarget(const FloorCase& c) {
     return c.kind == FloorKind::Vertices || c.kind == FloorKind::Triangles || c.kind == FloorKind::CulledTriangles ||
-           c.kind == FloorKind::DepthLayers;
+           c.kind == FloorKind::DepthLayers || c.kind == FloorKind::Draws;
 }
 
 VkFormat depthFormat(const FloorCase& c) {
@@ -129,7 +129,8 @@ uint32_t FloorProbe::pipeline(const FloorCase& c, VkFormat colour, VkFormat dept
     switch (c.kind) {
     case FloorKind::Vertices:
     case FloorKind::Triangles:
-    case FloorKind::CulledTriangles: {
+    case FloorKind::CulledTriangles:
+    case FloorKind::Draws: {
         const bool full = c.kind == FloorKind::Vertices && c.format == FloorFormat::FullVertex;
         key.vertexShader = full ? "floor_full.vert" : "floor.vert";
         key.vertexInput = full ? VertexInput::Full : VertexInput::PositionOnly;
@@ -196,6 +197,7 @@ Status FloorProbe::prepare(const FloorCase& c) {
     target(depth ? depthFormat(c) : colourFormat(c), c.width, c.height, depth);
     if (c.kind == FloorKind::Vertices || c.kind == FloorKind::Triangles || c.kind == FloorKind::CulledTriangles)
         vertices(c.kind, c.count, c.width, c.height);
+    if (c.kind == FloorKind::Draws) vertices(FloorKind::Triangles, 1, c.width, c.height);
     pipeline(c, colourFormat(c), depthFormat(c));
     return {};
 }
@@ -241,6 +243,18 @@ void FloorProbe::record(VkCommandBuffer cmd, const FloorCase& c) {
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb.buffer, &offset);
         const uint32_t n = c.kind == FloorKind::Vertices ? c.count / 3 * 3 : c.count * 3;
         if (n > 0) vkCmdDraw(cmd, n, 1, 0, 0);
+        break;
+    }
+    case FloorKind::Draws: {
+        const GpuBuffer& vb = vertices(FloorKind::Triangles, 1, c.width, c.height);
+        const VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vb.buffer, &offset);
+        for (uint32_t i = 0; i < c.count; ++i) {
+            push.colour.x = float(i); // as the engine pushes each draw's own constants
+            vkCmdPushConstants(cmd, mLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
+                               &push);
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+        }
         break;
     }
     case FloorKind::DepthLayers:

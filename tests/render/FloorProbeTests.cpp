@@ -45,6 +45,9 @@ TEST_F(FloorProbe, EachCaseDoesTheWorkItNames) {
         ASSERT_TRUE(t.ok()) << t.error().message;
         EXPECT_EQ(t->counters.vertexShaderInvocations, 600u);
     }
+    auto draws = mRender->measureFloor({FloorKind::Draws, FloorFormat::D16, 50, 64, 32}, 1);
+    ASSERT_TRUE(draws.ok()) << draws.error().message;
+    EXPECT_EQ(draws->counters.vertexShaderInvocations, 150u) << "50 draws of one triangle";
     EXPECT_FALSE(mRender->measureFloor({FloorKind::Fetches, FloorFormat::D32, 4, 64, 32}, 1).ok())
         << "a fetch of a format the probe has no texture for is an error, not a crash";
 }

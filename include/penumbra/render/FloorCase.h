@@ -15,6 +15,7 @@ enum class FloorKind : uint8_t {
     ColorLayers,     // `count` screen-covering flat-colour layers (no depth)
     Fetches,         // one screen-covering layer with `count` texture reads per fragment
     LoadColor,       // one flat-colour layer that loads the old contents first (loadOp LOAD)
+    Draws,           // `count` draws of one one-pixel triangle each, new push constants per draw
 };
 
 enum class FloorFormat : uint8_t {

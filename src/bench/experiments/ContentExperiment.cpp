@@ -59,6 +59,9 @@ public:
         settings.sky.enabled = sky;
         const RenderStats geometry = c.render().stats();
 
+        double casters = 0.0;
+        for (const DrawItem& d : view.draws) casters += d.castShadows ? 1.0 : 0.0;
+        const double sceneDraws = double(all.drawCalls - drawsBefore) - casters;
         const PassCounters& shadow = all.passCounters[size_t(PassId::Shadow)];
         const PassCounters& sceneCounts = all.passCounters[size_t(PassId::Scene)];
         const PassCounters& post = all.passCounters[size_t(PassId::Post)];
@@ -67,10 +70,12 @@ public:
         // Every scene fragment writes colour and depth; geometry fragments also gather the map.
         const double sceneFloor =
             passFloorMs(mUnits, sceneCounts, {.fullVertex = true, .culledShare = 0.5,
-                                              .fragmentCost = mUnits.colourFragment + mUnits.depthFragment}) +
+                                              .fragmentCost = mUnits.colourFragment + mUnits.depthFragment,
+                                              .draws = sceneDraws}) +
             geometryFragments * gathers * mUnits.gatherD16 * 1e-6;
         const double shadowFloor =
-            passFloorMs(mUnits, shadow, {.fullVertex = false, .culledShare = 0.5, .fragmentCost = mUnits.depthFragment});
+            passFloorMs(mUnits, shadow, {.fullVertex = false, .culledShare = 0.5, .fragmentCost = mUnits.depthFragment,
+                                         .draws = casters});
         const double postFloor = passFloorMs(mUnits, post, {.fullVertex = false,
                                                              .fragmentCost = mUnits.fetchRgba16f + mUnits.colourFragment});
         auto ratio = [](double ms, double floor) { return floor > 0.0 && ms > 0.0 ? ms / floor : 0.0; };

@@ -54,7 +54,7 @@ public:
                                   fmt(u.vertexFull) + ", triangle " + fmt(u.triangle) + ", culled triangle " +
                                   fmt(u.culledTriangle) + ", D16 fragment " + fmt(u.depthFragment) +
                                   ", RGBA16F fragment " + fmt(u.colourFragment) + ", D16 gather " + fmt(u.gatherD16) +
-                                  ", RGBA16F fetch " + fmt(u.fetchRgba16f) + ", byte loaded " + fmt(u.loadByte)).c_str());
+                                  ", RGBA16F fetch " + fmt(u.fetchRgba16f) + ", byte loaded " + fmt(u.loadByte) + ", draw " + fmt(u.draw)).c_str());
         return {};
     }
     void tearDown(BenchContext&) override { mSamples.clear(); }
