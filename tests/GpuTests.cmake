@@ -30,6 +30,7 @@ penumbra_add_test(NAME penumbra_scene_tests LIBS penumbra_engine penumbra_test_s
 penumbra_add_test(NAME penumbra_bench_tests LIBS penumbra_engine SOURCES
   bench/ShadowExperimentTests.cpp
   bench/QualityAutoTests.cpp
+  bench/ReferenceBenchTests.cpp
 )
 penumbra_add_test(NAME penumbra_model_tests LIBS penumbra_engine penumbra_test_support SOURCES app/ModelSceneTests.cpp support/HeadlessFixture.cpp)
 penumbra_add_test(NAME penumbra_editor_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 600 SOURCES

@@ -10,6 +10,8 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("sun.intensity", &s.sun.intensity, 0.0f, 100.0f, "sun radiance scale");
     r.addColor("sun.ambientColor", &s.sun.ambientColor, "ambient (sky) colour");
     r.addFloat("sun.ambient", &s.sun.ambientIntensity, 0.0f, 10.0f, "ambient intensity");
+    r.addFloat("sun.angularDiameter", &s.sun.angularDiameterDeg, 0.0f, 20.0f,
+               "angular diameter of the sun's disc in degrees (the reference's penumbrae; 0: a point sun)");
 
     r.addBool("shadow.enabled", &s.shadow.enabled, "sun shadows");
     r.addBool("shadow.cache", &s.shadow.cacheStatic, "skip re-rendering the shadow map while nothing it shows changed");

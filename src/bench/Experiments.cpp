@@ -12,6 +12,7 @@ std::unique_ptr<Experiment> makeRasterComputeExperiment();
 std::unique_ptr<Experiment> makeQualityExperiment();
 std::unique_ptr<Experiment> makeFloorExperiment();
 std::unique_ptr<Experiment> makeContentExperiment();
+std::unique_ptr<Experiment> makeReferenceExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -24,6 +25,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeQualityExperiment());
     out.push_back(makeFloorExperiment());
     out.push_back(makeContentExperiment());
+    out.push_back(makeReferenceExperiment());
     return out;
 }
 

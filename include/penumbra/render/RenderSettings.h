@@ -21,6 +21,9 @@ struct SunSettings {
     float intensity = 1.6f;
     glm::vec3 ambientColor{0.55f, 0.65f, 0.85f};
     float ambientIntensity = 0.3f;
+    // The sun's disc as seen from the ground (0.53 degrees for the real sun); the path-traced
+    // reference's penumbrae follow it, 0 gives a point sun with hard shadows.
+    float angularDiameterDeg = 0.53f;
 };
 
 struct ShadowSettings {

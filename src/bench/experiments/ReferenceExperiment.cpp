@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: MIT
+// reference: one scene (--scene) as the engine draws it and as the path tracer says it should
+// look (disc sun of sun.angularDiameter, the ambient light as a uniform sky, bounces) -> the
+// error of the engine's HDR image against that ground truth, the reference's own noise, and
+// PNGs to look at: engine | reference | error heat map side by side, plus the reference as EXR
+// with its per-pixel standard error.
+#include "app/CameraController.h"
+#include "app/SceneLoader.h"
+#include "bench/BenchContext.h"
+#include "bench/Experiment.h"
+#include "bench/SceneReference.h"
+#include "penumbra/hierarchy/Components.h"
+#include "reference/ExrWriter.h"
+#include "reference/ImageMetrics.h"
+#include "reference/PathTracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace penumbra {
+namespace {
+
+float luminance(const glm::vec4& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+// The engine's default display transform (exposure, Narkowicz's ACES fit, sRGB), for the PNG only.
+Image8 display(const ImageF& hdr, float exposureEv) {
+    Image8 out{hdr.width, hdr.height, std::vector<uint8_t>(size_t(hdr.width) * hdr.height * 4)};
+    const float scale = std::exp2(exposureEv);
+    for (size_t i = 0; i < size_t(hdr.width) * hdr.height; ++i) {
+        for (int ch = 0; ch < 3; ++ch) {
+            const float x = std::max(hdr.rgba[i * 4 + ch], 0.0f) * scale;
+            const float t = std::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
+            const float s = t <= 0.0031308f ? 12.92f * t : 1.055f * std::pow(t, 1.0f / 2.4f) - 0.055f;
+            out.rgba[i * 4 + ch] = uint8_t(std::lround(255.0f * s));
+        }
+        out.rgba[i * 4 + 3] = 255;
+    }
+    return out;
+}
+
+// |engine - reference| in luminance over the reference's, 0 (black) .. >= 50 % (white) through
+// blue, red and yellow; grey where either image shows no surface.
+Image8 heatMap(const ImageF& engine, const ImageF& reference, const metrics::PixelMask& mask) {
+    Image8 out{engine.width, engine.height, std::vector<uint8_t>(size_t(engine.width) * engine.height * 4, 255)};
+    for (uint32_t y = 0; y < engine.height; ++y)
+        for (uint32_t x = 0; x < engine.width; ++x) {
+            const size_t i = size_t(y) * engine.width + x;
+            uint8_t* p = &out.rgba[i * 4];
+            if (!mask[i]) {
+                p[0] = p[1] = p[2] = 96;
+                continue;
+            }
+            const float r = luminance(reference.at(x, y));
+            const float e = std::abs(luminance(engine.at(x, y)) - r) / std::max(r, 1e-3f);
+            const float t = std::clamp(e / 0.5f, 0.0f, 1.0f);
+            p[0] = uint8_t(255.0f * std::clamp(3.0f * t - 1.0f, 0.0f, 1.0f));
+            p[1] = uint8_t(255.0f * std::clamp(3.0f * t - 2.0f, 0.0f, 1.0f));
+            p[2] = uint8_t(255.0f * std::clamp(t < 1.0f / 3.0f ? 3.0f * t : 2.0f - 3.0f * t, 0.0f, 1.0f));
+        }
+    return out;
+}
+
+Image8 sideBySide(const std::vector<const Image8*>& images) {
+    const uint32_t w = images.front()->width, h = images.front()->height;
+    Image8 out{w * uint32_t(images.size()), h, std::vector<uint8_t>(size_t(w) * images.size() * h * 4)};
+    for (size_t k = 0; k < images.size(); ++k)
+        for (uint32_t y = 0; y < h; ++y)
+            std::copy_n(&images[k]->rgba[size_t(y) * w * 4], size_t(w) * 4, &out.rgba[(size_t(y) * out.width + k * w) * 4]);
+    return out;
+}
+
+class ReferenceExperiment final : public Experiment {
+public:
+    std::string name() const override { return "reference"; }
+    std::string description() const override {
+        return "one scene (--scene): the engine's image against its path-traced ground truth, with an error heat map";
+    }
+    std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const override {
+        return {{{"x.spp", quick ? "8" : "64"}}};
+    }
+    Status setUp(BenchContext& c) override {
+        SceneSource source;
+        auto loaded = loadScene(c.options().scene, c.scene(), c.render(), c.registry(), c.log(), source);
+        if (!loaded) return loaded.error();
+        mLoaded = std::move(*loaded);
+        mSceneSettings = source.description ? source.description->settings : mLoaded.settings;
+        CameraController camera;
+        camera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
+        if (Transform* t = c.scene().get<Transform>(mLoaded.camera)) camera.apply(*t);
+        return {};
+    }
+    Status run(BenchContext& c, BenchRow& row) override {
+        for (const auto& [key, value] : mSceneSettings)
+            if (c.caseValue(key).empty()) (void)c.set(key, value);
+        RenderSettings& settings = c.settings();
+        aimSun(c.scene(), mLoaded.sun, sunDirection(settings.sun), settings.sun.color, settings.sun.intensity);
+        const SceneView view = c.measure(mLoaded.camera, row, {.display = true, .hdr = true});
+        const ImageF engine = c.render().capturedHdr();
+        auto scene = referenceSceneOf(c.scene(), view, settings);
+        if (!scene) return Error{"reference: " + scene.error().message};
+        scene->sun.angularDiameterDeg = settings.sun.angularDiameterDeg;
+        auto tracer = PathTracer::create(*scene);
+        if (!tracer) return tracer.error();
+        PathTracerOptions options{.width = c.width(), .height = c.height(),
+                                  .samplesPerPixel = uint32_t(std::stoul(c.caseValue("x.spp", "64")))};
+        const auto t0 = std::chrono::steady_clock::now();
+        const PathTracedImage truth = (*tracer)->render(options);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+        // Pixels where both show a surface (the engine's sky gradient is not part of the reference).
+        metrics::PixelMask mask(size_t(c.width()) * c.height(), 0);
+        double noise = 0.0;
+        size_t count = 0;
+        for (size_t i = 0; i < mask.size(); ++i) {
+            mask[i] = truth.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+            if (!mask[i]) continue;
+            const float se = truth.standardError.rgba[i * 4 + 3];
+            noise += double(se) * se;
+            ++count;
+        }
+        if (count == 0) return Error{"reference: no pixel shows a surface"};
+        const double rmsNoise = std::sqrt(noise / double(count));
+        const double rmse = metrics::rmse(engine, truth.mean, mask);
+        const double peak = metrics::brightestChannel(truth.mean, mask);
+        row.metrics = {{"rmse_hdr", rmse},
+                       {"psnr_hdr", metrics::psnr(engine, truth.mean, peak, mask)},
+                       {"ssim", metrics::ssim(engine, truth.mean, peak, mask)},
+                       {"reference_noise_rms", rmsNoise},
+                       // The rule: a reference scores an image only while its noise is under a
+                       // tenth of the error it measures (noise adds in quadrature: < 0.5 %).
+                       {"noise_over_error", rmse > 0.0 ? rmsNoise / rmse : 0.0},
+                       {"trace_s", seconds},
+                       {"mrays_per_s", double(truth.rays) * 1e-6 / std::max(seconds, 1e-9)}};
+        const std::string base = c.options().outDir + "/reference-" + sceneFileName(c.options().scene);
+        if (Status s = writeExr(base + ".exr", truth.mean, &truth.standardError); !s) return s;
+        const Image8 shown = display(truth.mean, settings.post.exposureEv);
+        const Image8 errors = heatMap(engine, truth.mean, mask);
+        const Image8& engineShown = c.render().capturedDisplay();
+        if (Status s = writePng(base + ".png", shown); !s) return s;
+        return writePng(base + "-compare.png", sideBySide({&engineShown, &shown, &errors}));
+    }
+    void tearDown(BenchContext& c) override {
+        releaseScene(mLoaded, c.scene(), c.render());
+        mLoaded = LoadedScene{};
+    }
+    ChartSpec chart() const override {
+        return {.yMetric = "rmse_hdr", .yLabel = "RMSE against the path-traced reference (HDR)",
+                .title = "The engine against its ground truth"};
+    }
+
+private:
+    static std::string sceneFileName(const std::string& scene) {
+        std::string s = scene.substr(scene.find_last_of('/') + 1);
+        return s.substr(0, s.find('.'));
+    }
+    LoadedScene mLoaded;
+    std::vector<std::pair<std::string, std::string>> mSceneSettings;
+};
+
+} // namespace
+
+std::unique_ptr<Experiment> makeReferenceExperiment() { return std::make_unique<ReferenceExperiment>(); }
+
+} // namespace penumbra
