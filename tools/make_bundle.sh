@@ -151,3 +151,8 @@ rm -f "$out/.ldd"
 if ldd "$bin" | grep -Eq 'libglfw|libX11|libxcb'; then die "$exe depends on GLFW/X11"; fi
 
 echo "bundle: $out ($(du -sh "$out" | cut -f1))"
+
+# 5. Embree alone is ~42 MiB, so the folder outgrows a device call's 64 MiB carry: also pack it
+# as OUT_DIR.txz (unpack there with `tar xJf`).
+tar -cJf "$out.txz" -C "$(dirname "$out")" "$(basename "$out")"
+echo "packed: $out.txz ($(du -sh "$out.txz" | cut -f1))"
