@@ -252,4 +252,48 @@ PathTracedImage PathTracer::render(const PathTracerOptions& options) const {
     return out;
 }
 
+ImageF PathTracer::sunVisibility(const PathTracerOptions& options, uint32_t samples) const {
+    const uint32_t w = options.width, h = options.height;
+    ImageF out{w, h, std::vector<float>(size_t(w) * h * 4, 0.0f)};
+    const uint32_t n = mSunOneMinusCos > 0.0f ? std::max(samples, 1u) : 1u;
+    const float offset = options.rayOffsetScale * mOffsetScale;
+    auto pixel = [&](uint32_t x, uint32_t y) {
+        const double ndcX = (double(x) + 0.5) / double(w) * 2.0 - 1.0;
+        const double ndcY = (double(y) + 0.5) / double(h) * 2.0 - 1.0;
+        const glm::dvec3 nearPoint = unproject(mInvViewProj, ndcX, ndcY, 0.0);
+        const glm::dvec3 farPoint = unproject(mInvViewProj, ndcX, ndcY, 1.0);
+        const double span = glm::length(farPoint - nearPoint);
+        const ReferenceRay ray{glm::vec3(nearPoint), glm::vec3((farPoint - nearPoint) / span)};
+        const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, float(span));
+        if (!hit) return;
+        glm::vec3 ng = hit->geometricNormal, nrm = hit->shadingNormal;
+        if (glm::dot(ng, ray.direction) > 0.0f) {
+            ng = -ng;
+            nrm = -nrm;
+        }
+        float visible = 0.0f;
+        if (glm::dot(nrm, mToSun) > 0.0f) {
+            SampleStream rng(options.seed, uint64_t(y) * w + x, 0);
+            const Frame frame(mToSun);
+            for (uint32_t s = 0; s < n; ++s) {
+                const glm::vec3 wi = n == 1 && mSunOneMinusCos == 0.0f
+                                         ? mToSun
+                                         : glm::normalize(frame.toWorld(sampleUniformCone(rng.next2(), mSunOneMinusCos)));
+                const glm::vec3 origin = hit->position + (glm::dot(ng, wi) >= 0.0f ? offset : -offset) * ng;
+                visible += mScene->occluded({origin, wi}, 0.0f, kInfinity) ? 0.0f : 1.0f;
+            }
+        }
+        out.set(x, y, glm::vec4(glm::vec3(visible / float(n)), 1.0f));
+    };
+    tbb::task_arena arena(options.threads ? int(options.threads) : tbb::task_arena::automatic);
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<uint32_t>(0, h, 1), [&](const tbb::blocked_range<uint32_t>& r) {
+            const FlushDenormals flush;
+            for (uint32_t y = r.begin(); y != r.end(); ++y)
+                for (uint32_t x = 0; x < w; ++x) pixel(x, y);
+        });
+    });
+    return out;
+}
+
 } // namespace penumbra

@@ -56,6 +56,11 @@ public:
     static Result<std::unique_ptr<PathTracer>> create(const ReferenceScene& scene, uint32_t buildThreads = 0);
 
     PathTracedImage render(const PathTracerOptions& options) const;
+    // The sun's share of the disc seen from the surface under each pixel centre (the GPU's shadow
+    // factor, where the reference is the disc sun): `samples` rays over the disc (one for a point
+    // sun), 0 where the shading normal faces away from the sun's centre; alpha 1 on hits. Uses
+    // width, height, threads, seed and rayOffsetScale of `options`; bit-identical for any threads.
+    ImageF sunVisibility(const PathTracerOptions& options, uint32_t samples) const;
 
     const EmbreeScene& scene() const { return *mScene; }
 

@@ -94,37 +94,37 @@ TEST(PathTracerTest, InfinitePlaneUnderUniformSkyReflectsAlbedoTimesSky) {
 // Ground radiance under a sphere's shadow from a 5 degree sun: the 10%-90% width of the
 // transition equals the one geometry gives, the cosine-weighted fraction of the sun's cone whose
 // rays from the ground point miss the sphere (integrated on a fine polar grid of the cone).
-TEST(PathTracerTest, PenumbraWidthOfASphereShadowMatchesGeometry) {
-    const float diameterDeg = 5.0f;
-    const glm::dvec3 centre(0.0, 3.0, 0.0);
+// A sphere of radius 1 at height 3 over a diffuse plane under a 5-degree sun from 45 degrees in
+// +X; a camera straight down at the far edge of its shadow (x = -3 - sqrt 2), 160 x 4 pixels
+// over 2 m, the sphere out of view.
+struct SphereShadowScene {
+    static constexpr float kDiameterDeg = 5.0f;
+    static constexpr uint32_t kWidth = 160, kHeight = 4;
+    static constexpr double kHalfWidth = 1.0;
+    const glm::dvec3 centre{0.0, 3.0, 0.0};
     const double radius = 1.0;
+    const glm::vec3 albedo{0.5f};
     ReferenceScene scene;
-    scene.sun.toSun = glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));
-    scene.sun.angularDiameterDeg = diameterDeg;
-    scene.ambient = glm::vec3(0.0f);
-    const glm::vec3 albedo(0.5f);
-    scene.planes.push_back({0.0f, diffuse(albedo), true});
-    scene.spheres.push_back({glm::vec3(centre), float(radius), diffuse(glm::vec3(0.0f)), true});
-    // Looking straight down at the far edge of the shadow (x = -3 - sqrt(2)), the sphere out of view.
-    const uint32_t w = 160, h = 4;
-    const double edgeX = -3.0 - std::sqrt(2.0), eyeHeight = 10.0, halfWidth = 1.0;
-    const glm::vec3 eye(float(edgeX), float(eyeHeight), 0.0f);
-    scene.view = glm::lookAt(eye, eye - glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 0.0f, -1.0f));
-    const float fovY = 2.0f * std::atan(float(halfWidth * h / w / eyeHeight));
-    scene.proj = glm::perspective(fovY, float(w) / float(h), 0.1f, 100.0f);
-    scene.proj[1][1] *= -1.0f;
 
-    const auto tracer = makeTracer(scene);
-    ASSERT_TRUE(tracer);
-    PathTracerOptions o = options(w, h, 256);
-    o.maxDepth = 1;
-    o.jitter = false; // every sample through the pixel centre, where the expectation is computed
-    const PathTracedImage image = tracer->render(o);
-
-    const glm::dvec3 l = glm::normalize(glm::dvec3(scene.sun.toSun)), up(0.0, 1.0, 0.0);
-    const double halfAngle = glm::radians(double(diameterDeg)) / 2.0, oneMinusCosMax = 1.0 - std::cos(halfAngle);
-    glm::dvec3 t = glm::normalize(glm::cross(l, glm::dvec3(0.0, 0.0, 1.0))), b = glm::cross(l, t);
-    auto expectedVisibility = [&](glm::dvec3 p) {
+    SphereShadowScene() {
+        scene.sun.toSun = glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));
+        scene.sun.angularDiameterDeg = kDiameterDeg;
+        scene.ambient = glm::vec3(0.0f);
+        scene.planes.push_back({0.0f, diffuse(albedo), true});
+        scene.spheres.push_back({glm::vec3(centre), float(radius), diffuse(glm::vec3(0.0f)), true});
+        const double edgeX = -3.0 - std::sqrt(2.0), eyeHeight = 10.0;
+        const glm::vec3 eye(float(edgeX), float(eyeHeight), 0.0f);
+        scene.view = glm::lookAt(eye, eye - glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 0.0f, -1.0f));
+        const float fovY = 2.0f * std::atan(float(kHalfWidth * kHeight / kWidth / eyeHeight));
+        scene.proj = glm::perspective(fovY, float(kWidth) / float(kHeight), 0.1f, 100.0f);
+        scene.proj[1][1] *= -1.0f;
+    }
+    // The share of the disc seen from ground point p, each direction weighted by its cosine to
+    // the ground (what the ground's radiance follows) or not (what sunVisibility counts).
+    double expectedVisibility(glm::dvec3 p, bool cosineWeighted) const {
+        const glm::dvec3 l = glm::normalize(glm::dvec3(scene.sun.toSun)), up(0.0, 1.0, 0.0);
+        const double halfAngle = glm::radians(double(kDiameterDeg)) / 2.0, oneMinusCosMax = 1.0 - std::cos(halfAngle);
+        const glm::dvec3 t = glm::normalize(glm::cross(l, glm::dvec3(0.0, 0.0, 1.0))), b = glm::cross(l, t);
         constexpr int kRings = 64, kSectors = 128;
         double lit = 0.0, total = 0.0;
         for (int i = 0; i < kRings; ++i)
@@ -132,20 +132,35 @@ TEST(PathTracerTest, PenumbraWidthOfASphereShadowMatchesGeometry) {
                 const double omc = (i + 0.5) / kRings * oneMinusCosMax, phi = (j + 0.5) / kSectors * 2.0 * M_PI;
                 const double s = std::sqrt(omc * (2.0 - omc));
                 const glm::dvec3 d = s * std::cos(phi) * t + s * std::sin(phi) * b + (1.0 - omc) * l;
-                const double cosine = glm::dot(d, up);
-                total += cosine;
-                if (!analytic::sphereHit({p, d}, centre, radius)) lit += cosine;
+                const double weight = cosineWeighted ? glm::dot(d, up) : 1.0;
+                total += weight;
+                if (!analytic::sphereHit({p, d}, centre, radius)) lit += weight;
             }
         return lit / total;
-    };
+    }
+    glm::dvec3 groundPoint(uint32_t x, uint32_t y) const {
+        const analytic::Ray r = analytic::pixelRay(scene, x, y, kWidth, kHeight);
+        return r.origin + *analytic::groundHit(r, 0.0) * r.direction;
+    }
+};
+
+TEST(PathTracerTest, PenumbraWidthOfASphereShadowMatchesGeometry) {
+    const SphereShadowScene setup;
+    const uint32_t w = SphereShadowScene::kWidth, h = SphereShadowScene::kHeight;
+    const auto tracer = makeTracer(setup.scene);
+    ASSERT_TRUE(tracer);
+    PathTracerOptions o = options(w, h, 256);
+    o.maxDepth = 1;
+    o.jitter = false; // every sample through the pixel centre, where the expectation is computed
+    const PathTracedImage image = tracer->render(o);
+
+    const glm::dvec3 l = glm::normalize(glm::dvec3(setup.scene.sun.toSun)), up(0.0, 1.0, 0.0);
     std::vector<double> measured(w, 0.0), expected(w, 0.0);
-    const double unshadowed = double(albedo.r) * glm::dot(l, up); // a * E / pi * pi, sun.color 1
+    const double unshadowed = double(setup.albedo.r) * glm::dot(l, up); // a * E / pi * pi, sun.color 1
     for (uint32_t y = 0; y < h; ++y)
         for (uint32_t x = 0; x < w; ++x) {
-            const analytic::Ray r = analytic::pixelRay(scene, x, y, w, h);
-            const glm::dvec3 p = r.origin + *analytic::groundHit(r, 0.0) * r.direction;
             measured[x] += image.mean.at(x, y).r / unshadowed / h;
-            expected[x] += expectedVisibility(p) / h;
+            expected[x] += setup.expectedVisibility(setup.groundPoint(x, y), true) / h;
         }
     // Lit on the left (x < edge), shadowed on the right: first crossings of 0.9 and 0.1.
     auto crossing = [&](const std::vector<double>& v, double level) {
@@ -153,7 +168,7 @@ TEST(PathTracerTest, PenumbraWidthOfASphereShadowMatchesGeometry) {
             if (v[x] < level) return double(x - 1) + (v[x - 1] - level) / (v[x - 1] - v[x]);
         return -1.0;
     };
-    const double metresPerPixel = 2.0 * halfWidth / w;
+    const double metresPerPixel = 2.0 * SphereShadowScene::kHalfWidth / w;
     const double expectedWidth = (crossing(expected, 0.1) - crossing(expected, 0.9)) * metresPerPixel;
     const double measuredWidth = (crossing(measured, 0.1) - crossing(measured, 0.9)) * metresPerPixel;
     std::printf("10%%-90%% penumbra width: geometry %.4f m, path traced %.4f m\n", expectedWidth, measuredWidth);
@@ -162,6 +177,36 @@ TEST(PathTracerTest, PenumbraWidthOfASphereShadowMatchesGeometry) {
     EXPECT_LT(expected.back(), 0.01);
     EXPECT_NEAR(measuredWidth, expectedWidth, 0.08 * expectedWidth);
     EXPECT_NEAR(crossing(measured, 0.5), crossing(expected, 0.5), 1.0); // pixels
+}
+
+// sunVisibility (the shadow experiment's soft-shadow truth) is the share of the disc each pixel
+// sees: against the geometric share within 4 standard errors of its Monte Carlo estimate, the
+// same for 1 and 2 threads, and exactly 0 or 1 for a point sun.
+TEST(PathTracerTest, SunVisibilityIsTheShareOfTheDiscThePixelSees) {
+    SphereShadowScene setup;
+    const uint32_t w = SphereShadowScene::kWidth, h = SphereShadowScene::kHeight, samples = 256;
+    const auto tracer = makeTracer(setup.scene);
+    ASSERT_TRUE(tracer);
+    const ImageF v = tracer->sunVisibility(options(w, h, 1), samples);
+    int penumbra = 0;
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            const double expected = setup.expectedVisibility(setup.groundPoint(x, y), false);
+            const double tolerance = 4.0 * std::sqrt(std::max(expected * (1.0 - expected), 1e-4) / samples) + 1e-3;
+            EXPECT_NEAR(v.at(x, y).r, expected, tolerance) << x << "," << y;
+            EXPECT_EQ(v.at(x, y).a, 1.0f);
+            penumbra += expected > 0.05 && expected < 0.95;
+        }
+    EXPECT_GT(penumbra, 100) << "the image must cross the penumbra";
+    PathTracerOptions one = options(w, h, 1);
+    one.threads = 1;
+    EXPECT_EQ(tracer->sunVisibility(one, samples).rgba, v.rgba);
+
+    setup.scene.sun.angularDiameterDeg = 0.0f;
+    const auto point = makeTracer(setup.scene);
+    ASSERT_TRUE(point);
+    const ImageF hard = point->sunVisibility(options(w, h, 1), samples);
+    for (size_t i = 0; i < hard.rgba.size(); i += 4) EXPECT_TRUE(hard.rgba[i] == 0.0f || hard.rgba[i] == 1.0f);
 }
 
 // Direct light of a point light on a diffuse plane: the path tracer, today's ReferenceRenderer

@@ -2,12 +2,15 @@
 // shadows: shadow-map resolution 256..8192 x filter (hard, PCF 3x3 / 5x5 / 7x7) -> how often the
 // GPU's lit/shadowed state disagrees with the CPU ray tracer's hard shadow rays, and the HDR
 // error against its image, per GPU ms. Scene: a ground plane, a box, a sphere and a thin pillar
-// under a 35-degree sun; the reference traces the very same meshes and world matrices.
+// under a 35-degree sun; the reference traces the very same meshes and world matrices. A second
+// reference scores the shadow term against the sun as it is, a disc of sun.angularDiameter: the
+// share of the disc each pixel's surface sees (PathTracer::sunVisibility, Embree).
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/Primitives.h"
 #include "reference/ImageMetrics.h"
+#include "reference/PathTracer.h"
 #include "reference/ReferenceRenderer.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -25,6 +28,9 @@ constexpr float kSunElevationDeg = 35.0f;
 constexpr float kSunAzimuthDeg = 110.0f;
 // The GPU's shadow factor is filtered; at or above this it counts as lit.
 constexpr float kLitThreshold = 0.5f;
+// Rays over the sun's disc per pixel: the visibility's standard error is at most 0.5/sqrt(256)
+// = 0.031 in a penumbra, well under the PCF errors it scores (0.05-0.2).
+constexpr uint32_t kDiscSamples = 256;
 
 struct ObjectSpec {
     const char* name;
@@ -48,6 +54,7 @@ struct ReferenceKey {
     glm::mat4 view{0.0f}, proj{0.0f};
     glm::vec3 toSun{0.0f}, sunColor{0.0f}, ambient{0.0f};
     float sunIntensity = 0.0f;
+    float sunDiameterDeg = 0.0f;
     uint32_t width = 0, height = 0;
     bool operator==(const ReferenceKey&) const = default;
 };
@@ -106,8 +113,7 @@ public:
         s.add(mCamera, Camera{.verticalFovRad = glm::radians(50.0f)});
         placeSun(c);
         // The BVH build and the reference images, once; run() redoes them only if what they show changed.
-        updateReference(c, c.view(mCamera, 0.0));
-        return {};
+        return updateReference(c, c.view(mCamera, 0.0));
     }
     Status run(BenchContext& c, BenchRow& row) override {
         placeSun(c);
@@ -123,10 +129,19 @@ public:
         const bool drawn = c.render().renderFrame(view, settings, {.hdr = true});
         settings.debugView = int(DebugView::None);
         if (!drawn || hdr.rgba.empty()) return Error{"shadows: the frame could not be rendered"};
-        const std::vector<uint8_t> gpuLit = metrics::litMask(c.render().capturedHdr(), kLitThreshold);
-        updateReference(c, view);
+        const ImageF shadowFactor = c.render().capturedHdr();
+        const std::vector<uint8_t> gpuLit = metrics::litMask(shadowFactor, kLitThreshold);
+        if (Status s = updateReference(c, view); !s) return s;
         const metrics::PixelMask& mask = mReferenceAovs.hit;
+        ImageF gpuFactor = shadowFactor; // the red channel is the shadow factor; compare it alone
+        for (size_t i = 0; i < gpuFactor.rgba.size(); i += 4) {
+            gpuFactor.rgba[i + 1] = gpuFactor.rgba[i + 2] = gpuFactor.rgba[i];
+            gpuFactor.rgba[i + 3] = 1.0f;
+        }
         row.metrics = {{"misclassification", metrics::shadowMisclassification(mReferenceAovs.lit, gpuLit, mask)},
+                       {"soft_misclassification",
+                        metrics::shadowMisclassification(metrics::litMask(mDiscVisibility, kLitThreshold), gpuLit, mask)},
+                       {"soft_rmse", metrics::rmse(gpuFactor, mDiscVisibility, mask)},
                        {"rmse_hdr", metrics::rmse(hdr, mReferenceHdr, mask)},
                        {"psnr_hdr", metrics::psnr(hdr, mReferenceHdr, mReferencePeak, mask)},
                        {"ssim", metrics::ssim(hdr, mReferenceHdr, mReferencePeak, mask)}};
@@ -164,12 +179,13 @@ private:
     }
 
     // Precondition: the scene's world matrices are those `view` was extracted with.
-    void updateReference(BenchContext& c, const SceneView& view) {
+    Status updateReference(BenchContext& c, const SceneView& view) {
         const SunSettings& sun = c.settings().sun;
         const ReferenceKey key{.view = view.view, .proj = view.proj, .toSun = glm::normalize(view.sunDirection),
                                .sunColor = view.sunColor, .ambient = sun.ambientColor * sun.ambientIntensity,
-                               .sunIntensity = view.sunIntensity, .width = c.width(), .height = c.height()};
-        if (mReference && key == mReferenceKey) return;
+                               .sunIntensity = view.sunIntensity, .sunDiameterDeg = sun.angularDiameterDeg,
+                               .width = c.width(), .height = c.height()};
+        if (mReference && key == mReferenceKey) return {};
         ReferenceScene scene;
         for (const SceneObject& o : mObjects)
             scene.meshes.push_back({.mesh = o.mesh, .world = c.scene().get<Transform>(o.entity)->world, .material = o.material});
@@ -183,6 +199,11 @@ private:
         mReferenceAovs = mReference->renderAovs(key.width, key.height);
         // PSNR peak and SSIM dynamic range: the brightest reference channel on a hit pixel.
         mReferencePeak = metrics::brightestChannel(mReferenceHdr, mReferenceAovs.hit);
+        scene.sun.angularDiameterDeg = key.sunDiameterDeg;
+        auto tracer = PathTracer::create(scene);
+        if (!tracer) return tracer.error();
+        mDiscVisibility = (*tracer)->sunVisibility({.width = key.width, .height = key.height}, kDiscSamples);
+        return {};
     }
 
     std::vector<SceneObject> mObjects;
@@ -190,6 +211,7 @@ private:
     std::unique_ptr<ReferenceRenderer> mReference;
     ReferenceKey mReferenceKey;
     ImageF mReferenceHdr;
+    ImageF mDiscVisibility; // 0..1 in rgb: the share of the sun's disc each pixel's surface sees
     ReferenceAovs mReferenceAovs;
     double mReferencePeak = 1.0;
 };
