@@ -96,6 +96,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ContentExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ReferenceExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/FloorModel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/BenchScene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/SceneReference.cpp
 )
 

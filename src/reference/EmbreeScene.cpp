@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "reference/EmbreeScene.h"
 
+#include "reference/RayGeometry.h"
+
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -42,30 +44,6 @@ const char* errorName(RTCError code) {
 void recordError(void* userPtr, RTCError code, const char* message) {
     std::string& error = *static_cast<std::string*>(userPtr);
     if (error.empty()) error = std::string(errorName(code)) + (message ? std::string(": ") + message : std::string());
-}
-
-// Nearest root of |o + t d - c| = r with tMin < t < tMax (numerically stable quadratic).
-std::optional<double> intersectSphere(const ReferenceRay& ray, const ReferenceSphere& s, double tMin, double tMax) {
-    const glm::dvec3 d(ray.direction);
-    const glm::dvec3 oc = glm::dvec3(ray.origin) - glm::dvec3(s.centre);
-    const double a = glm::dot(d, d);
-    const double b = glm::dot(oc, d);
-    const double c = glm::dot(oc, oc) - double(s.radius) * double(s.radius);
-    const double disc = b * b - a * c;
-    if (!(a > 0.0) || disc < 0.0) return std::nullopt;
-    const double q = -(b + std::copysign(std::sqrt(disc), b));
-    double t0 = q / a, t1 = q != 0.0 ? c / q : t0;
-    if (t0 > t1) std::swap(t0, t1);
-    if (t0 > tMin && t0 < tMax) return t0;
-    if (t1 > tMin && t1 < tMax) return t1;
-    return std::nullopt;
-}
-
-std::optional<double> intersectPlane(const ReferenceRay& ray, const ReferencePlane& p, double tMin, double tMax) {
-    if (ray.direction.y == 0.0f) return std::nullopt;
-    const double t = (double(p.height) - double(ray.origin.y)) / double(ray.direction.y);
-    if (t > tMin && t < tMax) return t;
-    return std::nullopt;
 }
 
 bool finite(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }

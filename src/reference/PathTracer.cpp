@@ -2,6 +2,7 @@
 #include "reference/PathTracer.h"
 
 #include "reference/Brdf.h"
+#include "reference/RayGeometry.h"
 #include "reference/ReferenceLighting.h"
 #include "reference/Sampling.h"
 
@@ -34,10 +35,6 @@ constexpr float kInfinity = std::numeric_limits<float>::max();
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-glm::dvec3 unproject(const glm::dmat4& invViewProj, double x, double y, double z) {
-    const glm::dvec4 p = invViewProj * glm::dvec4(x, y, z, 1.0);
-    return glm::dvec3(p) / p.w;
-}
 
 // Flush-to-zero and denormals-are-zero for the current thread while alive (Embree's advice);
 // the previous mode comes back afterwards, since oneTBB's threads are shared.
@@ -84,11 +81,9 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
     const glm::vec2 jitter = options.jitter ? c.rng.next2() : glm::vec2(0.5f);
     const double ndcX = (double(x) + jitter.x) / double(options.width) * 2.0 - 1.0;
     const double ndcY = (double(y) + jitter.y) / double(options.height) * 2.0 - 1.0;
-    const glm::dvec3 nearPoint = unproject(mInvViewProj, ndcX, ndcY, 0.0);
-    const glm::dvec3 farPoint = unproject(mInvViewProj, ndcX, ndcY, 1.0);
-    const double span = glm::length(farPoint - nearPoint);
-    ReferenceRay ray{glm::vec3(nearPoint), glm::vec3((farPoint - nearPoint) / span)};
-    float tMax = float(span); // camera rays end at the far plane, as rasterization does
+    const CameraRay camera = cameraRay(mInvViewProj, ndcX, ndcY);
+    ReferenceRay ray = camera.ray;
+    float tMax = float(camera.farDistance);
 
     const float sunPdf = mSunOneMinusCos > 0.0f ? 1.0f / (2.0f * kPi * mSunOneMinusCos) : 0.0f;
     auto offsetOrigin = [&](const SurfaceHit& hit, glm::vec3 ng, glm::vec3 dir) {
@@ -260,11 +255,9 @@ ImageF PathTracer::sunVisibility(const PathTracerOptions& options, uint32_t samp
     auto pixel = [&](uint32_t x, uint32_t y) {
         const double ndcX = (double(x) + 0.5) / double(w) * 2.0 - 1.0;
         const double ndcY = (double(y) + 0.5) / double(h) * 2.0 - 1.0;
-        const glm::dvec3 nearPoint = unproject(mInvViewProj, ndcX, ndcY, 0.0);
-        const glm::dvec3 farPoint = unproject(mInvViewProj, ndcX, ndcY, 1.0);
-        const double span = glm::length(farPoint - nearPoint);
-        const ReferenceRay ray{glm::vec3(nearPoint), glm::vec3((farPoint - nearPoint) / span)};
-        const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, float(span));
+        const CameraRay camera = cameraRay(mInvViewProj, ndcX, ndcY);
+        const ReferenceRay& ray = camera.ray;
+        const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, float(camera.farDistance));
         if (!hit) return;
         glm::vec3 ng = hit->geometricNormal, nrm = hit->shadingNormal;
         if (glm::dot(ng, ray.direction) > 0.0f) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "reference/ReferenceRenderer.h"
 
+#include "reference/RayGeometry.h"
 #include "reference/ReferenceLighting.h"
 
 #include <algorithm>
@@ -15,34 +16,6 @@ namespace {
 
 constexpr float kMinSceneScale = 1e-3f;
 
-// Nearest root of |o + t d - c| = r with tMin < t < tMax (numerically stable quadratic).
-std::optional<double> intersectSphere(const ReferenceRay& ray, const ReferenceSphere& s, double tMin, double tMax) {
-    const glm::dvec3 d(ray.direction);
-    const glm::dvec3 oc = glm::dvec3(ray.origin) - glm::dvec3(s.centre);
-    const double a = glm::dot(d, d);
-    const double b = glm::dot(oc, d);
-    const double c = glm::dot(oc, oc) - double(s.radius) * double(s.radius);
-    const double disc = b * b - a * c;
-    if (!(a > 0.0) || disc < 0.0) return std::nullopt;
-    const double q = -(b + std::copysign(std::sqrt(disc), b));
-    double t0 = q / a, t1 = q != 0.0 ? c / q : t0;
-    if (t0 > t1) std::swap(t0, t1);
-    if (t0 > tMin && t0 < tMax) return t0;
-    if (t1 > tMin && t1 < tMax) return t1;
-    return std::nullopt;
-}
-
-std::optional<double> intersectPlane(const ReferenceRay& ray, const ReferencePlane& p, double tMin, double tMax) {
-    if (ray.direction.y == 0.0f) return std::nullopt;
-    const double t = (double(p.height) - double(ray.origin.y)) / double(ray.direction.y);
-    if (t > tMin && t < tMax) return t;
-    return std::nullopt;
-}
-
-glm::dvec3 unproject(const glm::dmat4& invViewProj, double x, double y, double z) {
-    const glm::dvec4 p = invViewProj * glm::dvec4(x, y, z, 1.0);
-    return glm::dvec3(p) / p.w;
-}
 
 // Rows go to threads through a shared counter; each pixel depends only on its coordinates, so
 // the result does not depend on which thread shades which row.
@@ -220,14 +193,12 @@ ReferenceRenderer::Sample ReferenceRenderer::tracePixel(uint32_t x, uint32_t y, 
                                                         const ReferenceOptions& options, bool wantColor) const {
     const double ndcX = (double(x) + 0.5) / double(width) * 2.0 - 1.0;
     const double ndcY = (double(y) + 0.5) / double(height) * 2.0 - 1.0;
-    const glm::dvec3 nearPoint = unproject(mInvViewProj, ndcX, ndcY, 0.0);
-    const glm::dvec3 farPoint = unproject(mInvViewProj, ndcX, ndcY, 1.0);
-    const double span = glm::length(farPoint - nearPoint);
-    const ReferenceRay ray{glm::vec3(nearPoint), glm::vec3((farPoint - nearPoint) / span)};
+    const CameraRay camera = cameraRay(mInvViewProj, ndcX, ndcY);
+    const ReferenceRay& ray = camera.ray;
 
     Sample sample;
     SurfaceHit surface;
-    if (!closestSurface(ray, float(span), surface)) {
+    if (!closestSurface(ray, float(camera.farDistance), surface)) {
         if (wantColor && options.sky) sample.color = glm::vec4(options.sky(ray.direction), 0.0f);
         return sample;
     }

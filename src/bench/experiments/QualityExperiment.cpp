@@ -5,10 +5,9 @@
 // rows become this device's quality profile for the scene, from which quality.auto picks the
 // cheapest setting that meets the scene's budget. The shadow pass is rendered and timed every
 // frame (the price of a moving sun or moving casters; a static scene caches its map).
-#include "app/CameraController.h"
 #include "app/QualityProfile.h"
-#include "app/SceneLoader.h"
 #include "bench/BenchContext.h"
+#include "bench/BenchScene.h"
 #include "bench/BenchReport.h"
 #include "bench/Experiment.h"
 #include "bench/SceneReference.h"
@@ -40,24 +39,17 @@ public:
         return out;
     }
     Status setUp(BenchContext& c) override {
-        SceneSource source;
-        auto loaded = loadScene(c.options().scene, c.scene(), c.render(), c.registry(), c.log(), source);
-        if (!loaded) return loaded.error();
-        mLoaded = std::move(*loaded);
-        mSceneSettings = source.description ? source.description->settings : mLoaded.settings;
-        CameraController camera;
-        camera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
-        if (Transform* t = c.scene().get<Transform>(mLoaded.camera)) camera.apply(*t);
+        auto scene = loadBenchScene(c);
+        if (!scene) return scene.error();
+        mBench = std::move(*scene);
         return {};
     }
     Status run(BenchContext& c, BenchRow& row) override {
         // The case's keys over the scene's own settings; shadows priced every frame.
-        for (const auto& [key, value] : mSceneSettings)
-            if (c.caseValue(key).empty()) (void)c.set(key, value);
+        applySceneSettings(c, mBench);
         RenderSettings& settings = c.settings();
         settings.shadow.cacheStatic = false;
-        aimSun(c.scene(), mLoaded.sun, sunDirection(settings.sun), settings.sun.color, settings.sun.intensity);
-        const SceneView view = c.measure(mLoaded.camera, row, {.hdr = true});
+        const SceneView view = c.measure(mBench.loaded.camera, row, {.hdr = true});
         const ImageF hdr = c.render().capturedHdr();
         const int debugView = settings.debugView;
         settings.debugView = int(DebugView::ShadowFactor);
@@ -74,7 +66,7 @@ public:
     Status finish(BenchContext& c, const std::vector<BenchRow>& rows) override {
         if (!c.options().saveProfile) return {};
         SceneQualityProfile profile{.device = c.render().deviceName(),
-                                    .scene = mLoaded.name,
+                                    .scene = mBench.loaded.name,
                                     .date = benchDate(),
                                     .width = c.width(),
                                     .height = c.height()};
@@ -86,12 +78,12 @@ public:
         const std::string path =
             c.options().profilePath.empty() ? installedQualityProfilePath() : c.options().profilePath;
         if (Status s = saveQualityProfile(path, profile); !s) return s;
-        std::printf("wrote the quality profile of '%s' on %s to %s\n", mLoaded.name.c_str(), profile.device.c_str(),
+        std::printf("wrote the quality profile of '%s' on %s to %s\n", mBench.loaded.name.c_str(), profile.device.c_str(),
                     path.c_str());
         return {};
     }
     void tearDown(BenchContext& c) override {
-        releaseScene(mLoaded, c.scene(), c.render());
+        releaseScene(mBench.loaded, c.scene(), c.render());
         mReference.reset();
     }
     ChartSpec chart() const override {
@@ -106,7 +98,7 @@ private:
     Status updateReference(BenchContext& c, const SceneView& view) {
         if (mReference) return {};
         auto scene = referenceSceneOf(c.scene(), view, c.settings());
-        if (!scene) return Error{"quality: scene '" + mLoaded.name + "': " + scene.error().message};
+        if (!scene) return Error{"quality: scene '" + mBench.loaded.name + "': " + scene.error().message};
         mReference = std::make_unique<ReferenceRenderer>(*scene);
         mReferenceHdr = mReference->render(c.width(), c.height());
         mAovs = mReference->renderAovs(c.width(), c.height());
@@ -114,8 +106,7 @@ private:
         return {};
     }
 
-    LoadedScene mLoaded;
-    std::vector<std::pair<std::string, std::string>> mSceneSettings;
+    BenchScene mBench;
     std::unique_ptr<ReferenceRenderer> mReference;
     ImageF mReferenceHdr;
     ReferenceAovs mAovs;

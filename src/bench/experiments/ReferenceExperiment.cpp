@@ -4,9 +4,8 @@
 // error of the engine's HDR image against that ground truth, the reference's own noise, and
 // PNGs to look at: engine | reference | error heat map side by side, plus the reference as EXR
 // with its per-pixel standard error.
-#include "app/CameraController.h"
-#include "app/SceneLoader.h"
 #include "bench/BenchContext.h"
+#include "bench/BenchScene.h"
 #include "bench/Experiment.h"
 #include "bench/SceneReference.h"
 #include "penumbra/hierarchy/Components.h"
@@ -81,22 +80,15 @@ public:
         return {{{"x.spp", quick ? "8" : "64"}}};
     }
     Status setUp(BenchContext& c) override {
-        SceneSource source;
-        auto loaded = loadScene(c.options().scene, c.scene(), c.render(), c.registry(), c.log(), source);
-        if (!loaded) return loaded.error();
-        mLoaded = std::move(*loaded);
-        mSceneSettings = source.description ? source.description->settings : mLoaded.settings;
-        CameraController camera;
-        camera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
-        if (Transform* t = c.scene().get<Transform>(mLoaded.camera)) camera.apply(*t);
+        auto scene = loadBenchScene(c);
+        if (!scene) return scene.error();
+        mBench = std::move(*scene);
         return {};
     }
     Status run(BenchContext& c, BenchRow& row) override {
-        for (const auto& [key, value] : mSceneSettings)
-            if (c.caseValue(key).empty()) (void)c.set(key, value);
+        applySceneSettings(c, mBench);
         RenderSettings& settings = c.settings();
-        aimSun(c.scene(), mLoaded.sun, sunDirection(settings.sun), settings.sun.color, settings.sun.intensity);
-        const SceneView view = c.measure(mLoaded.camera, row, {.display = true, .hdr = true});
+        const SceneView view = c.measure(mBench.loaded.camera, row, {.display = true, .hdr = true});
         const ImageF engine = c.render().capturedHdr();
         auto scene = referenceSceneOf(c.scene(), view, settings);
         if (!scene) return Error{"reference: " + scene.error().message};
@@ -142,8 +134,8 @@ public:
         return writePng(base + "-compare.png", sideBySide({&engineShown, &shown, &errors}));
     }
     void tearDown(BenchContext& c) override {
-        releaseScene(mLoaded, c.scene(), c.render());
-        mLoaded = LoadedScene{};
+        releaseScene(mBench.loaded, c.scene(), c.render());
+        mBench = BenchScene{};
     }
     ChartSpec chart() const override {
         return {.yMetric = "rmse_hdr", .yLabel = "RMSE against the path-traced reference (HDR)",
@@ -155,8 +147,7 @@ private:
         std::string s = scene.substr(scene.find_last_of('/') + 1);
         return s.substr(0, s.find('.'));
     }
-    LoadedScene mLoaded;
-    std::vector<std::pair<std::string, std::string>> mSceneSettings;
+    BenchScene mBench;
 };
 
 } // namespace

@@ -160,9 +160,9 @@ public:
         mReferenceKey = {};
     }
     ChartSpec chart() const override {
-        return {.yMetric = "misclassification",
-                .yLabel = "misclassified pixels (GPU lit/shadowed vs ray-traced), fraction",
-                .title = "Shadow maps: resolution x filter, cost against misclassification",
+        return {.yMetric = "soft_rmse",
+                .yLabel = "RMSE of the shadow term against the disc sun's (path-traced visibility)",
+                .title = "Shadow maps: resolution x filter, cost against error under a 0.53-degree sun",
                 .logY = true};
     }
 
