@@ -304,7 +304,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     const ShadowPass::LightFit light = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
     // Everything below draws the camera-relative view (CameraRelative.h); the shadow map's key
     // stays in world space, so moving the camera does not re-render a static map.
-    const SceneView drawn = cameraRelative(view);
+    SceneView drawn = cameraRelative(view);
     ShadowPass::LightFit drawnLight = light;
     drawnLight.viewProj = translatedBy(light.viewProj, view.cameraPosition);
     gpu::FrameUniforms uniforms =
@@ -325,7 +325,9 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mShadowPass->record(cmd, drawn, *mManager, frameSet, mDrawCalls);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
     }
-    recordScene(*frame, plan, visibleDraws(drawn, settings.frustumCulling), settings, shadowsOn, capture.countLights);
+    // The shadow map above drew every caster; the camera's passes draw what it can see.
+    cullToFrustum(drawn, settings.frustumCulling);
+    recordScene(*frame, plan, drawn, settings, shadowsOn, capture.countLights);
     LightBuffers::recordHostRead(cmd);
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
     mPostPass->record(cmd, frame->target, settings.post);
@@ -359,28 +361,22 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     return true;
 }
 
-SceneView RenderContext::visibleDraws(const SceneView& view, bool cull) {
+void RenderContext::cullToFrustum(SceneView& view, bool cull) {
     mDrawsCulled = 0;
-    if (!cull) return view;
-    SceneView seen = view;
-    seen.draws.clear();
+    if (!cull) return;
     const Frustum frustum(view.proj * view.view);
-    for (const DrawItem& d : view.draws) {
+    std::erase_if(view.draws, [&](const DrawItem& d) {
         const GpuMesh* mesh = mManager->mesh(d.mesh);
         const GpuMaterial* material = mManager->material(d.material);
         // Only scene.vert is known to leave vertices where the mesh's bounds put them (water.vert
         // displaces them); anything else is drawn.
-        if (mesh && material && material->desc.vertexShader == "scene.vert") {
-            glm::vec3 lo, hi;
-            transformBounds(d.world, mesh->boundsMin, mesh->boundsMax, lo, hi);
-            if (!frustum.intersects(lo, hi)) {
-                mDrawsCulled++;
-                continue;
-            }
-        }
-        seen.draws.push_back(d);
-    }
-    return seen;
+        if (!mesh || !material || material->desc.vertexShader != "scene.vert") return false;
+        glm::vec3 lo, hi;
+        transformBounds(d.world, mesh->boundsMin, mesh->boundsMax, lo, hi);
+        const bool outside = !frustum.intersects(lo, hi);
+        mDrawsCulled += outside ? 1u : 0u;
+        return outside;
+    });
 }
 
 Result<RenderContext::FloorTiming> RenderContext::measureFloor(const FloorCase& c, int frames) {

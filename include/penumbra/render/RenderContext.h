@@ -166,8 +166,8 @@ private:
     Status init();
     void captureImages(const CaptureRequest& capture);
     // Records the passes between the shadow map and post processing for the frame's light pipeline.
-    // The draws of `view` the camera can see (all of them with culling off); counts the rest.
-    SceneView visibleDraws(const SceneView& view, bool cull);
+    // Removes the draws the camera cannot see (none with culling off) and counts them.
+    void cullToFrustum(SceneView& view, bool cull);
     void recordScene(const Frame& frame, const LightPlan& plan, const SceneView& view, const RenderSettings& settings,
                      bool shadowsOn, bool countLights);
 
