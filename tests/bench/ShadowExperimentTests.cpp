@@ -94,3 +94,45 @@ TEST_F(ShadowExperimentTest, QuickCasesGiveSaneMetricsThatConvergeWithResolution
 
 } // namespace
 } // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// shadow-bias's peter-panning gap resolves what bias does at a contact edge: without constant
+// bias the thin slab's shadow starts at its edge, and a large constant bias pushes it off
+// (the box alone gave 0 m for every bias: its occluding face is 2 m above the ground).
+TEST(ShadowBiasExperimentTest, TheContactGapGrowsWithConstantBias) {
+    Log log;
+    log.setEchoLevel(LogLevel::Warning);
+    auto render = RenderContext::create({.width = 160, .height = 90, .validation = true}, log);
+    ASSERT_TRUE(render.ok()) << render.error().message;
+    auto experiments = makeExperiments();
+    Experiment* bias = nullptr;
+    for (auto& e : experiments)
+        if (e->name() == "shadow-bias") bias = e.get();
+    ASSERT_NE(bias, nullptr);
+    BenchOptions options;
+    options.quick = true;
+    options.warmupFrames = 1;
+    options.measuredFrames = 1;
+    BenchContext context(log, **render, options);
+    ASSERT_TRUE(bias->setUp(context).ok());
+    auto gapWith = [&](const char* constantBias) {
+        BenchRow row;
+        row.settings = {{"sun.elevation", "45"}, {"shadow.constantBias", constantBias}, {"shadow.slopeBias", "1.5"},
+                        {"shadow.normalOffset", "0.75"}, {"shadow.filter", "hard"}, {"shadow.cache", "false"},
+                        {"debug.view", "shadow"}};
+        EXPECT_TRUE(context.applyCase(row.settings).ok());
+        EXPECT_TRUE(bias->run(context, row).ok());
+        return row.metric("peter_panning_gap_m");
+    };
+    const double attached = gapWith("0"), detached = gapWith("20");
+    EXPECT_LT(attached, 0.02) << "no constant bias: the shadow starts within a pixel or two of the edge";
+    EXPECT_GT(detached, 0.05) << "20 texels of constant bias must detach the slab's shadow";
+    bias->tearDown(context);
+    (*render)->waitIdle();
+    EXPECT_EQ((*render)->validationMessageCount(), 0u);
+}
+
+} // namespace
+} // namespace penumbra

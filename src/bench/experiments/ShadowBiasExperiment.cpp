@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // shadow-bias: constant x slope-scaled x normal-offset bias at sun elevations 5..90 degrees ->
 // acne rate (ground the analytic reference says is lit but the shadow map darkens) against the
-// peter-panning gap (how far from a box's footprint its GPU shadow starts: the distance of the
-// nearest ground point that both the reference and the GPU shadow).
+// peter-panning gap: how far from a thin slab's edge its GPU shadow starts, measured along the
+// shadow's direction in a close-up of the contact edge (0.6 m over the image height, so a pixel
+// is under a millimetre at 720 rows) where the reference's shadow starts at the edge.
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
 #include "bench/experiments/AnalyticScene.h"
@@ -11,15 +12,23 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace penumbra {
 namespace {
 
 constexpr float kBoxHalf = 1.0f;
+// A 2 x 2 m slab 5 cm thick on the ground beside the box: the surface that shadows the ground at
+// its edge is 5 cm above it, so depth bias can detach the shadow (the box's top face, 2 m up,
+// never lets it: its contact gap is 0 at any bias).
+constexpr glm::vec3 kSlabMin{4.0f, 0.0f, -1.0f}, kSlabMax{6.0f, 0.05f, 1.0f};
 constexpr float kSunAzimuthDeg = 30.0f;
-// A shadow that starts further than this from the footprint counts as fully detached.
-constexpr float kContactZone = 1.5f;
+// The close-up: a camera this high straight over the middle of the footprint's -Z edge, the
+// edge the shadow leaves from at azimuth 30 degrees, seeing kCloseUpSpan metres top to bottom.
+constexpr float kCloseUpHeight = 3.0f;
+constexpr float kCloseUpSpan = 0.6f;
 
 class ShadowBiasExperiment final : public Experiment {
 public:
@@ -64,6 +73,13 @@ public:
         mSun = s.createEntity("sun");
         s.add(mSun, Transform{});
         s.add(mSun, Light{.type = LightType::Directional, .intensity = 1.0f});
+        mCloseUp = s.createEntity("contact close-up");
+        mSlab = s.createEntity("slab");
+        s.add(mSlab, Transform{.position = 0.5f * (kSlabMin + kSlabMax), .scale = 0.5f * (kSlabMax - kSlabMin) / kBoxHalf});
+        s.add(mSlab, Render{.mesh = mCube, .material = mMaterial});
+        s.add(mCloseUp, Transform{.position = {0.5f * (kSlabMin.x + kSlabMax.x), kCloseUpHeight, kSlabMin.z - 0.25f * kCloseUpSpan},
+                                  .rotation = glm::quatLookAt(glm::vec3(0, -1, 0), glm::vec3(0, 0, -1))});
+        s.add(mCloseUp, Camera{.verticalFovRad = 2.0f * std::atan(0.5f * kCloseUpSpan / kCloseUpHeight)});
         mCamera = s.createEntity("camera");
         const glm::vec3 eye{-5.0f, 6.0f, -9.0f};
         s.add(mCamera, Transform{.position = eye, .rotation = glm::quatLookAt(glm::normalize(glm::vec3(-1, 0, -2) - eye), glm::vec3(0, 1, 0))});
@@ -79,8 +95,7 @@ public:
         const ImageF& hdr = c.render().capturedHdr();
         const glm::mat4 inv = glm::inverse(view.proj * view.view);
         const glm::vec3 boxMin{-kBoxHalf, 0.0f, -kBoxHalf}, boxMax{kBoxHalf, 2.0f * kBoxHalf, kBoxHalf};
-        uint64_t lit = 0, acne = 0, visibleShadow = 0;
-        double gap = kContactZone;
+        uint64_t lit = 0, acne = 0;
         for (uint32_t y = 0; y < hdr.height; ++y)
             for (uint32_t x = 0; x < hdr.width; ++x) {
                 const BenchRay ray = pixelRay(inv, x, y, hdr.width, hdr.height);
@@ -88,28 +103,23 @@ public:
                 if (!tg) continue;
                 const auto tb = hitBox(ray, boxMin, boxMax);
                 if (tb && *tb < *tg) continue;
+                const auto ts = hitBox(ray, kSlabMin, kSlabMax);
+                if (ts && *ts < *tg) continue;
                 const glm::vec3 p = ray.origin + *tg * ray.direction;
                 if (std::abs(p.x) > 19.0f || std::abs(p.z) > 19.0f) continue;
-                const bool shadowed = hitBox({p + glm::vec3(0, 1e-4f, 0), toSun}, boxMin, boxMax).has_value();
+                const BenchRay toLight{p + glm::vec3(0, 1e-4f, 0), toSun};
+                const bool shadowed = hitBox(toLight, boxMin, boxMax).has_value() || hitBox(toLight, kSlabMin, kSlabMax).has_value();
                 const bool gpuLit = hdr.at(x, y).r >= 0.5f;
                 if (!shadowed) {
                     lit++;
                     acne += gpuLit ? 0 : 1;
-                } else {
-                    visibleShadow++;
-                    if (!gpuLit) {
-                        const float dx = std::max(std::abs(p.x) - kBoxHalf, 0.0f), dz = std::max(std::abs(p.z) - kBoxHalf, 0.0f);
-                        gap = std::min(gap, double(std::sqrt(dx * dx + dz * dz)));
-                    }
                 }
             }
-        // An overhead sun hides the whole shadow under the box: nothing to measure, no gap.
-        if (visibleShadow == 0) gap = 0.0;
-        row.metrics = {{"acne_rate", lit ? double(acne) / double(lit) : 0.0}, {"peter_panning_gap_m", gap}};
+        row.metrics = {{"acne_rate", lit ? double(acne) / double(lit) : 0.0}, {"peter_panning_gap_m", contactGap(c, toSun)}};
         return {};
     }
     void tearDown(BenchContext& c) override {
-        for (Entity e : {mGround, mBox, mSun, mCamera}) c.scene().destroyEntity(e);
+        for (Entity e : {mGround, mBox, mSlab, mSun, mCamera, mCloseUp}) c.scene().destroyEntity(e);
         c.render().destroy(mMaterial);
         c.render().destroy(mPlane);
         c.render().destroy(mCube);
@@ -120,9 +130,42 @@ public:
     }
 
 private:
+    // Median over the close-up's image columns of the distance, along the shadow's direction on
+    // the ground, from the slab's -Z edge to the first ground pixel the GPU shadows; the
+    // reference's shadow starts at the edge itself. 0 when the sun hides the shadow under the
+    // slab; the close-up's reach (~kCloseUpSpan / 2 along -Z) when the GPU shadows none of it.
+    double contactGap(BenchContext& c, glm::vec3 toSun) {
+        const glm::vec2 away = -glm::vec2(toSun.x, toSun.z);
+        if (glm::length(away) < 1e-4f || away.y >= 0.0f) return 0.0;
+        const float stretch = glm::length(away) / -away.y; // along the shadow per metre along -Z
+        const SceneView view = c.view(mCloseUp, 0.0);
+        if (!c.render().renderFrame(view, c.settings(), {.hdr = true})) return 0.0;
+        const ImageF& hdr = c.render().capturedHdr();
+        const glm::mat4 inv = glm::inverse(view.proj * view.view);
+        std::vector<double> gaps;
+        for (uint32_t x = 0; x < hdr.width; ++x) {
+            double first = -1.0, reach = 0.0;
+            for (uint32_t y = 0; y < hdr.height; ++y) {
+                const BenchRay ray = pixelRay(inv, x, y, hdr.width, hdr.height);
+                const auto tg = hitGround(ray);
+                if (!tg) continue;
+                const glm::vec3 p = ray.origin + *tg * ray.direction;
+                if (p.z > kSlabMin.z || p.x < kSlabMin.x || p.x > kSlabMax.x) continue; // under or beside it
+                if (hitBox(ray, kSlabMin, kSlabMax)) continue;
+                const double distance = double(kSlabMin.z - p.z) * stretch;
+                reach = std::max(reach, distance);
+                if (hdr.at(x, y).r < 0.5f && (first < 0.0 || distance < first)) first = distance;
+            }
+            if (reach > 0.0) gaps.push_back(first >= 0.0 ? first : reach);
+        }
+        if (gaps.empty()) return 0.0;
+        std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+        return gaps[gaps.size() / 2];
+    }
+
     MeshHandle mPlane, mCube;
     MaterialHandle mMaterial;
-    Entity mGround, mBox, mSun, mCamera;
+    Entity mGround, mBox, mSlab, mSun, mCamera, mCloseUp;
 };
 
 } // namespace
