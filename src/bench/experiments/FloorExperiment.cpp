@@ -18,11 +18,12 @@ public:
         return "the device's unit costs: per vertex, triangle, depth/colour fragment, texture fetch, byte loaded";
     }
     std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const override {
+        // Labels only: the counts do not depend on the size, which setUp() takes from the bench.
         std::vector<std::vector<std::pair<std::string, std::string>>> out;
-        mCases = floorCases(1280, 720, quick); // at the bench's own size: setUp() rescales
-        for (size_t i = 0; i < mCases.size(); ++i)
-            out.push_back({{"x.case", std::to_string(i)}, {"x.name", describe(mCases[i])},
-                           {"x.count", std::to_string(mCases[i].count)}});
+        const std::vector<FloorCase> labels = floorCases(1, 1, quick);
+        for (size_t i = 0; i < labels.size(); ++i)
+            out.push_back({{"x.case", std::to_string(i)}, {"x.name", describe(labels[i])},
+                           {"x.count", std::to_string(labels[i].count)}});
         return out;
     }
     Status setUp(BenchContext& c) override {
@@ -75,7 +76,7 @@ private:
         std::snprintf(b, sizeof(b), "%.3g", v);
         return b;
     }
-    mutable std::vector<FloorCase> mCases;
+    std::vector<FloorCase> mCases;
     std::vector<FloorSample> mSamples;
 };
 

@@ -195,9 +195,9 @@ void FrameLoop::endPass(const Frame& frame, uint32_t pass) {
     FrameData& f = mFrames[frame.index];
     if (pass >= kMaxTimedPasses) return;
     if (f.counting) vkCmdEndQuery(frame.cmd, f.counters, pass);
-    if (!f.queries) return;
-    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, f.queries, 2 * pass + 1);
+    // The mask also tells collectCounters which passes ran, on devices without timestamps too.
     f.passMask |= 1u << pass;
+    if (f.queries) vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, f.queries, 2 * pass + 1);
 }
 
 void FrameLoop::end(Frame& frame, bool waitForCompletion) {
