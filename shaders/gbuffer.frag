@@ -18,8 +18,13 @@ layout(location = 1) out uvec4 outSurface;
 // so the scale alone is stored.
 void main() {
     Surface surface = materialSurface(inNormal, inTangent, inUv);
-    outAlbedo = vec4(surface.albedo, surface.specularStrength);
     float viewDepth = -(frame.view * vec4(inWorldPos, 1.0)).z;
-    outSurface = uvec4(floatBitsToUint(vec3(octEncode(surface.normal), viewDepth)),
-                       packHalf2x16(vec2(surface.shininess, draw.material.w)));
+    uvec3 geometry = floatBitsToUint(vec3(octEncode(surface.normal), viewDepth));
+    if (kPbr) {
+        outAlbedo = vec4(surface.albedo, surface.metallic);
+        outSurface = uvec4(geometry, packPbrSurface(surface.roughness, surface.occlusion, draw.material.w));
+    } else {
+        outAlbedo = vec4(surface.albedo, surface.specularStrength);
+        outSurface = uvec4(geometry, packHalf2x16(vec2(surface.shininess, draw.material.w)));
+    }
 }

@@ -20,13 +20,13 @@ layout(location = 0) out vec4 outColor;
 
 // Point and spot lights from the list of this fragment's tile or cluster; every light when there
 // is no list or the list overflowed its capacity. `evaluated` = lights looked at.
-vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, float shininess, out uint evaluated) {
+vec3 localLighting(vec3 p, vec3 n, vec3 v, Shading s, out uint evaluated) {
     evaluated = 0u;
     vec3 sum = vec3(0.0);
     if (kLightMode == PENUMBRA_LIGHTS_NONE) return sum;
     if (kLightMode == PENUMBRA_LIGHTS_ALL) {
         evaluated = lightCount();
-        return sumLocalLights(0u, false, evaluated, p, n, v, albedo, specStrength, shininess);
+        return sumLocalLights(0u, false, evaluated, p, n, v, s);
     }
     uint cell = kLightMode == PENUMBRA_LIGHTS_TILES ? tileCell(gl_FragCoord.xy) : clusterCell(gl_FragCoord.xy, viewDepth(p));
     // One loop for both cases: lavapipe runs a loop's first iteration even where no invocation
@@ -34,7 +34,7 @@ vec3 localLighting(vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, floa
     uint listed = cellLightCount(cell);
     bool overflowed = listed > cellCapacity();
     evaluated = overflowed ? lightCount() : listed;
-    return sumLocalLights(cell, !overflowed, evaluated, p, n, v, albedo, specStrength, shininess);
+    return sumLocalLights(cell, !overflowed, evaluated, p, n, v, s);
 }
 
 void main() {
@@ -43,10 +43,11 @@ void main() {
     vec3 albedo = surface.albedo;
     vec3 n = surface.normal;
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPos);
+    Shading shading = surfaceShading(surface, v);
     float shadow = shadowFactorAt(inShadowCoord, n);
-    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, surface.specularStrength, surface.shininess, shadow);
+    vec3 color = sunLighting(shading, n, v, shadow);
     uint evaluated;
-    color += localLighting(inWorldPos, n, v, albedo, surface.specularStrength, surface.shininess, evaluated);
+    color += localLighting(inWorldPos, n, v, shading, evaluated);
     color += surface.emission;
     if (kCountLights) atomicAdd(counters.evaluated[uint(gl_FragCoord.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 

@@ -30,9 +30,20 @@ void main() {
     vec3 sun = frame.sunColor.rgb * frame.sunDirection.w;
     vec3 lit = body * (frame.ambientColor.rgb + shadow * sun * max(dot(n, l), 0.0));
 
-    vec3 h = normalize(l + v);
-    float spec = pow(max(dot(n, h), 0.0), water.shallowColor.w) * (water.shallowColor.w + 8.0) / 25.0;
-    vec3 color = mix(lit, reflected, fresnel) + shadow * sun * spec * fresnel;
+    vec3 highlight;
+    if (kPbr) {
+        // The sun's glint with the scene's BRDF: a dielectric lobe of the water's f0 with the
+        // roughness whose GGX lobe the highlight exponent stands for (alpha^2 = 2 / (s + 2)).
+        Shading glint = blinnPhongShading(vec3(0.0), 0.0, 1.0);
+        glint.f0 = vec3(f0);
+        glint.alpha = sqrt(2.0 / (water.shallowColor.w + 2.0));
+        highlight = reflectedLight(glint, n, l, v);
+    } else {
+        vec3 h = normalize(l + v);
+        float spec = pow(max(dot(n, h), 0.0), water.shallowColor.w) * (water.shallowColor.w + 8.0) / 25.0;
+        highlight = vec3(spec * fresnel);
+    }
+    vec3 color = mix(lit, reflected, fresnel) + shadow * sun * highlight;
 
     if (kDebugView == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
     outColor = vec4(color, 1.0);

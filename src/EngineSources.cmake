@@ -9,6 +9,7 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/PipelineCache.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/ResourceManager.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/Material.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/DfgLut.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/CameraRelative.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ShadowPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ScenePass.cpp

@@ -22,14 +22,23 @@ vec4 shadeDeferred(ivec2 px) {
     uvec4 g1 = texelFetch(gbufferSurface, px, 0);
     vec3 albedo = g0.rgb;
     vec3 n = octDecode(uintBitsToFloat(g1.xy));
-    vec2 shininessEmission = unpackHalf2x16(g1.w);
-    float shininess = shininessEmission.x;
     vec2 fragCoord = vec2(px) + 0.5;
     vec3 ray = frame.pixelRay.xyz + float(px.x) * frame.pixelRayDx.xyz + float(px.y) * frame.pixelRayDy.xyz;
     vec3 p = frame.cameraPosition.xyz + uintBitsToFloat(g1.z) * ray;
     vec3 v = normalize(frame.cameraPosition.xyz - p);
+    Shading shading;
+    float emission;
+    if (kPbr) {
+        vec3 surface = unpackPbrSurface(g1.w);
+        shading = pbrShading(albedo, g0.a, surface.x, surface.y, dot(n, v));
+        emission = surface.z;
+    } else {
+        vec2 shininessEmission = unpackHalf2x16(g1.w);
+        shading = blinnPhongShading(albedo, g0.a, shininessEmission.x);
+        emission = shininessEmission.y;
+    }
     float shadow = shadowFactor(p, n);
-    vec3 color = blinnPhong(n, frame.sunDirection.xyz, v, albedo, g0.a, shininess, shadow);
+    vec3 color = sunLighting(shading, n, v, shadow);
     // One loop for a list and its overflow (every light): lavapipe runs a loop's first iteration
     // even where no invocation enters it, so a second loop cost as much as one more light.
     bool tiled = kLightMode == PENUMBRA_LIGHTS_TILES;
@@ -37,8 +46,8 @@ vec4 shadeDeferred(ivec2 px) {
     uint listed = tiled ? cellLightCount(cell) : 0u;
     bool overflowed = !tiled || listed > cellCapacity();
     uint evaluated = kLightMode == PENUMBRA_LIGHTS_NONE ? 0u : overflowed ? lightCount() : listed;
-    color += sumLocalLights(cell, !overflowed, evaluated, p, n, v, albedo, g0.a, shininess);
-    color += albedo * shininessEmission.y;
+    color += sumLocalLights(cell, !overflowed, evaluated, p, n, v, shading);
+    color += albedo * emission;
     if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 
     const int view = kDebugView;

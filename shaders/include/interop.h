@@ -30,7 +30,12 @@ using mat4 = glm::mat4;
 #define PENUMBRA_MAP_NORMAL 2
 #define PENUMBRA_MAP_METAL_ROUGHNESS 4
 #define PENUMBRA_MAP_EMISSIVE 8
-#define PENUMBRA_MAP_ALPHA_MASK 16
+#define PENUMBRA_MAP_OCCLUSION 16
+#define PENUMBRA_MAP_ALPHA_MASK 32
+
+// Reflection models (specialization constant 7, brdf.glsl).
+#define PENUMBRA_MODEL_PBR 0
+#define PENUMBRA_MODEL_BLINN_PHONG 1
 
 #define PENUMBRA_LIGHTS_NONE 0      // sun only
 #define PENUMBRA_LIGHTS_ALL 1       // every light (forward)
@@ -107,8 +112,10 @@ struct DrawPush {
     mat4 model;
     vec4 baseColor;       // rgb albedo (linear), a = opacity
     vec4 material;        // x = specular strength, y = shininess, z = alpha cutoff (masked materials), w = emissive scale
-    vec4 maps;            // x = normal map scale, y = metallic factor, z = roughness factor (with a metal-roughness map)
-    vec4 emissiveColor;   // rgb emitted radiance, times the emissive texture when there is one
+    vec4 maps;            // x = normal map scale, y = metallic, z = perceptual roughness (both times the
+                          // metal-roughness map's), w = occlusion
+    vec4 emissiveColor;   // rgb emitted radiance, times the emissive texture when there is one;
+                          // w = occlusion texture strength
 };
 
 struct PostPush {

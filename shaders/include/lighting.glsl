@@ -2,6 +2,7 @@
 #ifndef PENUMBRA_LIGHTING_GLSL
 #define PENUMBRA_LIGHTING_GLSL
 #include "shadow_coord.glsl"
+#include "brdf.glsl"
 
 // Scene-pass options compiled in per pipeline variant (SceneConstants in ResourceManager.h).
 layout(constant_id = 1) const int kPcfRadius = 1;
@@ -74,14 +75,12 @@ vec3 shadowMapDebug(vec2 fragCoord) {
     return vec3(pow(textureLod(shadowMapDepth, uv, 0.0).r, 4.0));
 }
 
-// Blinn-Phong: ambient + shadowed sun (diffuse + specular). l points toward the sun, v toward
-// the viewer; all vectors unit length.
-vec3 blinnPhong(vec3 n, vec3 l, vec3 v, vec3 albedo, float specularStrength, float shininess, float shadow) {
-    if (!kSunLit) return frame.ambientColor.rgb * albedo;
-    vec3 h = normalize(l + v);
-    float ndl = max(dot(n, l), 0.0);
-    float spec = ndl > 0.0 ? specularStrength * pow(max(dot(n, h), 0.0), shininess) : 0.0;
+// Ambient (a uniform environment of frame.ambientColor) plus the shadowed sun, reflected toward v
+// (unit, toward the viewer).
+vec3 sunLighting(Shading s, vec3 n, vec3 v, float shadow) {
+    vec3 ambient = frame.ambientColor.rgb * s.ambient;
+    if (!kSunLit) return ambient;
     vec3 sun = frame.sunColor.rgb * frame.sunDirection.w;
-    return frame.ambientColor.rgb * albedo + shadow * sun * (albedo * ndl + spec);
+    return ambient + shadow * sun * reflectedLight(s, n, frame.sunDirection.xyz, v);
 }
 #endif

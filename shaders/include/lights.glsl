@@ -3,6 +3,7 @@
 #define PENUMBRA_LIGHTS_GLSL
 // Point and spot lights, their light grid and the one lighting function every pipeline uses.
 // Needs common.glsl (frame). Define PENUMBRA_WRITES_GRID before including to write the grid.
+#include "brdf.glsl"
 
 // Lights and grid are read as texels: lavapipe (22.3) fetches texels with vector gathers but
 // storage-buffer words one invocation at a time, with a branch each (twice the cost of a light).
@@ -37,24 +38,20 @@ GpuLight fetchLight(uint i) {
     return light;
 }
 
-// Radiance reflected toward v by one light, Blinn-Phong as the sun's: the windowed inverse-square
-// falloff clamp(1 - (d/range)^4, 0, 1)^2 / (d^2 + 1), exactly zero at and beyond the range (so
+// Radiance reflected toward v by one light, with the sun's BRDF (reflectedLight): the windowed
+// inverse-square falloff clamp(1 - (d/range)^4, 0, 1)^2 / (d^2 + 1), exactly zero at and beyond the range (so
 // culling by range changes nothing), and for spots smoothstep(cosOuter, cosInner, cos angle).
 // Written without divisions or branches but one: lavapipe evaluates every path for every pixel,
 // and this runs once per light and pixel.
-vec3 evalLocalLight(GpuLight light, vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength, float shininess) {
+vec3 evalLocalLight(GpuLight light, vec3 p, vec3 n, vec3 v, Shading s) {
     vec3 toLight = light.positionInvRange2.xyz - p;
     float d2 = dot(toLight, toLight);
     float r2 = d2 * light.positionInvRange2.w;
     float window = clamp(1.0 - r2 * r2, 0.0, 1.0); // 0 at and beyond the range
     vec3 l = toLight * inversesqrt(d2);            // NaN at the light's position: rejected below
-    float ndl = dot(n, l);
     float x = clamp(dot(light.direction.xyz, -l) * light.color.w + light.direction.w, 0.0, 1.0);
     float scale = window * window * (x * x * (3.0 - 2.0 * x)) / (d2 + 1.0);
-    if (!(ndl > 0.0)) return vec3(0.0);
-    vec3 h = normalize(l + v);
-    float spec = specStrength * pow(max(dot(n, h), 0.0), shininess);
-    return light.color.rgb * scale * (albedo * ndl + spec);
+    return light.color.rgb * scale * reflectedLight(s, n, l, v);
 }
 
 // Whether light i can add anything at p: within its range (evalLocalLight's falloff is exactly 0
@@ -71,8 +68,7 @@ bool lightReaches(uint i, vec3 p) {
 // loop once all its invocations have, so a pixel pays for the most lights reaching one of its
 // neighbours, not for every entry. Loops test at their end: lavapipe also runs the body of the
 // iteration in which every invocation leaves a loop that tests first.
-vec3 sumLocalLights(uint cell, bool fromList, uint count, vec3 p, vec3 n, vec3 v, vec3 albedo, float specStrength,
-                    float shininess) {
+vec3 sumLocalLights(uint cell, bool fromList, uint count, vec3 p, vec3 n, vec3 v, Shading s) {
     vec3 sum = vec3(0.0);
     uint base = 0u;
     if (count > 0u) do {
@@ -85,7 +81,7 @@ vec3 sumLocalLights(uint cell, bool fromList, uint count, vec3 p, vec3 n, vec3 v
         if (reaching != 0u) do {
             uint k = base + uint(findLSB(reaching));
             reaching &= reaching - 1u;
-            sum += evalLocalLight(fetchLight(fromList ? cellLight(cell, k) : k), p, n, v, albedo, specStrength, shininess);
+            sum += evalLocalLight(fetchLight(fromList ? cellLight(cell, k) : k), p, n, v, s);
         } while (reaching != 0u);
         base += 32u;
     } while (base < count);

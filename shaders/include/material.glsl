@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #ifndef PENUMBRA_MATERIAL_GLSL
 #define PENUMBRA_MATERIAL_GLSL
+#include "brdf.glsl"
 // A material's surface at one fragment, from its push constants and maps (scene.frag and
 // gbuffer.frag share it, so forward and deferred see the same surface). Needs `draw` (DrawPush)
 // and the inputs of scene.vert declared by the including shader.
@@ -10,19 +11,24 @@ const bool kAlbedoMap = (kMaps & PENUMBRA_MAP_ALBEDO) != 0;
 const bool kNormalMap = (kMaps & PENUMBRA_MAP_NORMAL) != 0;
 const bool kMetalRoughnessMap = (kMaps & PENUMBRA_MAP_METAL_ROUGHNESS) != 0;
 const bool kEmissiveMap = (kMaps & PENUMBRA_MAP_EMISSIVE) != 0;
+const bool kOcclusionMap = (kMaps & PENUMBRA_MAP_OCCLUSION) != 0;
 const bool kAlphaMask = (kMaps & PENUMBRA_MAP_ALPHA_MASK) != 0;
 
 layout(set = 1, binding = 0) uniform sampler2D albedoTexture;
 layout(set = 1, binding = 1) uniform sampler2D normalTexture;
 layout(set = 1, binding = 2) uniform sampler2D metalRoughnessTexture;
 layout(set = 1, binding = 3) uniform sampler2D emissiveTexture;
+layout(set = 1, binding = 4) uniform sampler2D occlusionTexture;
 
 struct Surface {
     vec3 albedo;
     float opacity;
     vec3 normal; // unit, facing the viewer's side of the triangle
-    float specularStrength;
-    float shininess;
+    float specularStrength; // Blinn-Phong
+    float shininess;        // Blinn-Phong
+    float metallic;         // PBR
+    float roughness;        // PBR, perceptual
+    float occlusion;        // PBR: of ambient light, 1 = none
     vec3 emission;
 };
 
@@ -64,15 +70,28 @@ Surface materialSurface(vec3 normal, vec4 tangent, vec2 uv) {
     s.normal = n * facing;
     s.specularStrength = draw.material.x;
     s.shininess = draw.material.y;
+    s.metallic = draw.maps.y;
+    s.roughness = draw.maps.z;
     if (kMetalRoughnessMap) {
         vec4 mr = texture(metalRoughnessTexture, uv);
-        blinnPhongFromMetalRoughness(draw.maps.y * mr.b, draw.maps.z * mr.g, s.specularStrength, s.shininess);
+        s.metallic *= mr.b;
+        s.roughness *= mr.g;
+        if (!kPbr) blinnPhongFromMetalRoughness(s.metallic, s.roughness, s.specularStrength, s.shininess);
     }
+    // glTF's occlusion texture: 1 + strength (texel.r - 1).
+    s.occlusion = draw.maps.w;
+    if (kOcclusionMap) s.occlusion *= 1.0 + draw.emissiveColor.w * (texture(occlusionTexture, uv).r - 1.0);
     s.emission = s.albedo * draw.material.w;
     vec3 emitted = draw.emissiveColor.rgb;
     if (kEmissiveMap) emitted *= texture(emissiveTexture, uv).rgb;
     s.emission += emitted;
     return s;
+}
+
+// The surface as the lights see it from direction v (unit, toward the viewer).
+Shading surfaceShading(Surface s, vec3 v) {
+    if (!kPbr) return blinnPhongShading(s.albedo, s.specularStrength, s.shininess);
+    return pbrShading(s.albedo, s.metallic, s.roughness, s.occlusion, dot(s.normal, v));
 }
 
 // Masked materials: fragments below the cutoff are not drawn (nor written to depth).

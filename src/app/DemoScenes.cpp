@@ -23,11 +23,11 @@ Status buildDefault(SceneBuilder& b, LoadedScene& out) {
     PENUMBRA_TRY(plane, b.mesh(makePlane(24.0f, 24.0f, 1), "ground"));
     PENUMBRA_TRY(cube, b.mesh(makeCube(1.0f), "cube"));
     PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 48, 24), "sphere"));
-    PENUMBRA_TRY(ground, b.material("ground", {0.4f, 0.4f, 0.36f}, 0.1f, 16.0f));
-    PENUMBRA_TRY(red, b.material("red", {0.75f, 0.18f, 0.12f}, 0.4f, 32.0f));
-    PENUMBRA_TRY(blue, b.material("blue", {0.15f, 0.3f, 0.8f}, 0.8f, 96.0f));
-    PENUMBRA_TRY(ivory, b.material("ivory", {0.85f, 0.8f, 0.7f}, 0.3f, 24.0f));
-    PENUMBRA_TRY(gold, b.material("gold", {0.85f, 0.62f, 0.2f}, 0.9f, 128.0f));
+    PENUMBRA_TRY(ground, b.material("ground", {0.4f, 0.4f, 0.36f}, 0.1f, 16.0f, PbrTerms{0.0f, 0.85f}));
+    PENUMBRA_TRY(red, b.material("red", {0.75f, 0.18f, 0.12f}, 0.4f, 32.0f, PbrTerms{0.0f, 0.5f}));
+    PENUMBRA_TRY(blue, b.material("blue", {0.15f, 0.3f, 0.8f}, 0.8f, 96.0f, PbrTerms{0.0f, 0.3f}));
+    PENUMBRA_TRY(ivory, b.material("ivory", {0.85f, 0.8f, 0.7f}, 0.3f, 24.0f, PbrTerms{0.0f, 0.55f}));
+    PENUMBRA_TRY(gold, b.material("gold", {0.85f, 0.62f, 0.2f}, 0.9f, 128.0f, PbrTerms{1.0f, 0.3f}));
     b.object("Ground", *plane, *ground, {0, 0, 0});
     b.object("Crate", *cube, *red, {-3.0f, 1.0f, 0.5f}, glm::vec3(2.0f));
     b.object("Crate lid", *cube, *ivory, {-3.0f, 2.5f, 0.5f}, glm::vec3(1.0f),
@@ -50,8 +50,8 @@ Status buildTerrain(SceneBuilder& b, LoadedScene& out) {
     };
     PENUMBRA_TRY(grid, b.mesh(makeHeightmapGrid(128, 128, 40.0f, 40.0f, height), "terrain"));
     PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
-    PENUMBRA_TRY(grass, b.material("grass", {0.3f, 0.5f, 0.22f}, 0.05f, 8.0f));
-    PENUMBRA_TRY(white, b.material("white", {0.9f, 0.9f, 0.9f}, 0.6f, 64.0f));
+    PENUMBRA_TRY(grass, b.material("grass", {0.3f, 0.5f, 0.22f}, 0.05f, 8.0f, PbrTerms{0.0f, 0.9f}));
+    PENUMBRA_TRY(white, b.material("white", {0.9f, 0.9f, 0.9f}, 0.6f, 64.0f, PbrTerms{0.0f, 0.4f}));
     b.object("Terrain", *grid, *grass, {0, 0, 0});
     for (int i = 0; i < 5; ++i) b.object("Ball " + std::to_string(i), *sphere, *white, {-8.0f + 4.0f * i, 3.5f, 0.0f});
     out.focus = {0.0f, 1.0f, 0.0f};
@@ -115,7 +115,7 @@ Status buildOrrery(SceneBuilder& b, LoadedScene& out) {
     PENUMBRA_TRY(disc, b.mesh(makeUvSphere(1.0f, 48, 8), "disc"));
     PENUMBRA_TRY(plane, b.mesh(makePlane(30.0f, 30.0f, 2), "table"));
     PENUMBRA_TRY(table, b.material("table", {0.18f, 0.12f, 0.08f}, 0.1f, 16.0f));
-    PENUMBRA_TRY(brass, b.material("brass", {0.8f, 0.6f, 0.25f}, 0.9f, 96.0f));
+    PENUMBRA_TRY(brass, b.material("brass", {0.8f, 0.6f, 0.25f}, 0.9f, 96.0f, PbrTerms{1.0f, 0.35f}));
     PENUMBRA_TRY(sunMat, b.material("sun", {1.0f, 0.75f, 0.3f}, 0.0f, 8.0f));
     PENUMBRA_TRY(blue, b.material("planet", {0.2f, 0.4f, 0.85f}, 0.5f, 48.0f));
     PENUMBRA_TRY(red, b.material("mars", {0.75f, 0.3f, 0.15f}, 0.3f, 24.0f));
@@ -182,7 +182,7 @@ Status buildLights(SceneBuilder& b, LoadedScene& out) {
     PENUMBRA_TRY(sphere, b.mesh(makeUvSphere(1.0f, 32, 16), "sphere"));
     PENUMBRA_TRY(ground, b.material("ground", {0.5f, 0.5f, 0.5f}, 0.3f, 32.0f));
     PENUMBRA_TRY(stone, b.material("stone", {0.7f, 0.68f, 0.62f}, 0.2f, 16.0f));
-    PENUMBRA_TRY(metal, b.material("metal", {0.6f, 0.6f, 0.65f}, 0.8f, 96.0f));
+    PENUMBRA_TRY(metal, b.material("metal", {0.6f, 0.6f, 0.65f}, 0.8f, 96.0f, PbrTerms{1.0f, 0.3f}));
     b.object("Ground", *plane, *ground, {0, 0, 0});
     for (int i = 0; i < 7; ++i)
         for (int j = 0; j < 7; ++j) {

@@ -22,6 +22,9 @@ std::string materialProblem(const MaterialDescription& m) {
     for (int i = 0; i < 3; ++i)
         if (!within(m.baseColor[i], 0.0f, 1.0e4f)) return "baseColor components must be in [0, 10000]";
     if (!within(m.opacity, 0.0f, 1.0f)) return "opacity must be in [0, 1]";
+    if (!within(m.metallic, 0.0f, 1.0f)) return "metallic must be in [0, 1]";
+    if (!within(m.roughness, 0.0f, 1.0f)) return "roughness must be in [0, 1]";
+    if (!within(m.occlusion, 0.0f, 1.0f)) return "occlusion must be in [0, 1]";
     if (!within(m.specular, 0.0f, 100.0f)) return "specular must be in [0, 100]";
     if (!within(m.shininess, 1.0f, 4096.0f)) return "shininess must be in [1, 4096]";
     if (!within(m.emissive, 0.0f, 1.0e4f)) return "emissive must be in [0, 10000]";

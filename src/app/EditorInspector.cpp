@@ -196,6 +196,11 @@ void EditorInspector::materialFields(EditorCommands& commands, Entity e) {
     }
     changed |= ImGui::ColorEdit3("base colour", &m.baseColor.x, ImGuiColorEditFlags_Float);
     changed |= ImGui::SliderFloat("opacity", &m.opacity, 0.0f, 1.0f, "%.3f", kClamp);
+    ImGui::TextDisabled("physically based (material.model = pbr)");
+    changed |= ImGui::SliderFloat("metallic", &m.metallic, 0.0f, 1.0f, "%.3f", kClamp);
+    changed |= ImGui::SliderFloat("roughness", &m.roughness, 0.0f, 1.0f, "%.3f", kClamp);
+    changed |= ImGui::SliderFloat("occlusion", &m.occlusion, 0.0f, 1.0f, "%.3f", kClamp);
+    ImGui::TextDisabled("Blinn-Phong (material.model = blinnphong)");
     changed |= ImGui::DragFloat("specular", &m.specular, 0.01f, 0.0f, 100.0f, "%.3f", kClamp);
     changed |=
         ImGui::SliderFloat("shininess", &m.shininess, 1.0f, 4096.0f, "%.1f", kClamp | ImGuiSliderFlags_Logarithmic);

@@ -81,12 +81,13 @@ private:
         MaterialHandle& slot = index >= 0 ? mMaterials[size_t(index)] : mDefaultMaterial;
         if (slot) return slot;
         const ModelMaterial& m = index >= 0 ? mModel.materials[size_t(index)] : mDefaultModelMaterial;
-        MaterialDesc desc = blinnPhongMaterial(m);
+        MaterialDesc desc = modelMaterialDesc(m);
         if (desc.name.empty()) desc.name = index >= 0 ? "model.material." + std::to_string(index) : "model.default";
         const std::pair<int, TextureHandle*> maps[] = {{m.baseColorTexture, &desc.albedoTexture},
                                                         {m.normalTexture, &desc.normalTexture},
                                                         {m.metallicRoughnessTexture, &desc.metalRoughnessTexture},
-                                                        {m.emissiveTexture, &desc.emissiveTexture}};
+                                                        {m.emissiveTexture, &desc.emissiveTexture},
+                                                        {m.occlusionTexture, &desc.occlusionTexture}};
         for (const auto& [textureIndex, target] : maps) {
             auto t = texture(textureIndex);
             if (!t) return t.error();
@@ -203,16 +204,17 @@ private:
 
 } // namespace
 
-// glTF's metallic-roughness factors mapped onto Blinn-Phong (blinnPhongFromMetalRoughness; with
-// a metal-roughness texture scene.frag does the same per pixel), emissiveFactor as the emitted
-// colour. Textures are attached by the caller.
-MaterialDesc blinnPhongMaterial(const ModelMaterial& material) {
+// glTF's material as authored for PBR, and its metallic-roughness factors mapped onto Blinn-Phong
+// (blinnPhongFromMetalRoughness; with a metal-roughness texture material.glsl does the same per
+// pixel); emissiveFactor as the emitted colour. Textures are attached by the caller.
+MaterialDesc modelMaterialDesc(const ModelMaterial& material) {
     MaterialDesc desc;
     desc.name = material.name;
     desc.baseColor = material.baseColorFactor;
-    desc.metallicFactor = std::clamp(material.metallicFactor, 0.0f, 1.0f);
-    desc.roughnessFactor = std::clamp(material.roughnessFactor, 0.0f, 1.0f);
-    const BlinnPhongTerms terms = blinnPhongFromMetalRoughness(desc.metallicFactor, desc.roughnessFactor);
+    desc.metallic = std::clamp(material.metallicFactor, 0.0f, 1.0f);
+    desc.roughness = std::clamp(material.roughnessFactor, 0.0f, 1.0f);
+    desc.occlusionStrength = std::clamp(material.occlusionStrength, 0.0f, 1.0f);
+    const BlinnPhongTerms terms = blinnPhongFromMetalRoughness(desc.metallic, desc.roughness);
     desc.shininess = terms.shininess;
     desc.specularStrength = terms.specularStrength;
     desc.emissiveColor = glm::clamp(material.emissiveFactor, glm::vec3(0.0f), glm::vec3(kMaxEmissive));

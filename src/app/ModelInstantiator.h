@@ -14,7 +14,7 @@ class RenderContext;
 
 // Today's Blinn-Phong parameters for a glTF metallic-roughness material, without its textures
 // (the caller attaches them). An approximation until physically based shading exists.
-MaterialDesc blinnPhongMaterial(const ModelMaterial& material);
+MaterialDesc modelMaterialDesc(const ModelMaterial& material);
 
 // Loads the glTF model at `path` (loadGltf) and builds it as a scene: one entity per node with
 // its name, local transform and parent; one mesh per primitive; a "Camera" framing the model's

@@ -7,11 +7,17 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <optional>
 #include <string>
 
 namespace penumbra {
 
 // Collects what a scene creates; any failure unwinds through releaseScene().
+struct PbrTerms {
+    float metallic = 0.0f;
+    float roughness = 0.5f;
+};
+
 class SceneBuilder {
 public:
     SceneBuilder(HierarchyContext& scene, RenderContext& render, LoadedScene& out)
@@ -22,12 +28,17 @@ public:
         if (m) mOut.meshes.push_back(*m);
         return m;
     }
-    Result<MaterialHandle> material(const std::string& name, glm::vec3 color, float spec, float shininess) {
+    // Blinn-Phong's terms, and PBR's (metallic 0 and the roughness the shininess stands for
+    // unless given).
+    Result<MaterialHandle> material(const std::string& name, glm::vec3 color, float spec, float shininess,
+                                    std::optional<PbrTerms> pbr = std::nullopt) {
         MaterialDesc d;
         d.name = name;
         d.baseColor = glm::vec4(color, 1.0f);
         d.specularStrength = spec;
         d.shininess = shininess;
+        d.metallic = pbr ? pbr->metallic : 0.0f;
+        d.roughness = pbr ? pbr->roughness : roughnessFromShininess(shininess);
         auto m = mRender.createMaterial(d);
         if (m) mOut.materials.push_back(*m);
         return m;

@@ -13,6 +13,11 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("sun.angularDiameter", &s.sun.angularDiameterDeg, 0.0f, 20.0f,
                "angular diameter of the sun's disc in degrees (the reference's penumbrae; 0: a point sun)");
 
+    r.addEnum("material.model", &s.material.model, {"pbr", "blinnphong"},
+              "reflection model: glTF metallic-roughness (GGX) or the seed's Blinn-Phong");
+    r.addBool("material.energyCompensation", &s.material.energyCompensation,
+              "keep the energy rough metals lose to single scattering (PBR)");
+
     r.addBool("shadow.enabled", &s.shadow.enabled, "sun shadows");
     r.addBool("shadow.cache", &s.shadow.cacheStatic, "skip re-rendering the shadow map while nothing it shows changed");
     r.addInt("shadow.resolution", &s.shadow.resolution, 256, 8192, "shadow map size in texels");

@@ -67,6 +67,9 @@ ModelMaterial GltfMaterialBuilder::convert(size_t index, std::vector<ModelTextur
         textureFor(pbr.metallicRoughnessTexture.index, false, where + ".metallicRoughnessTexture", textures);
     material.normalTexture = textureFor(source.normalTexture.index, false, where + ".normalTexture", textures);
     material.normalScale = clampedFloat(source.normalTexture.scale, -kMaxFactor, kMaxFactor, 1.0f);
+    material.occlusionTexture =
+        textureFor(source.occlusionTexture.index, false, where + ".occlusionTexture", textures);
+    material.occlusionStrength = unitFactor(source.occlusionTexture.strength, 1.0f);
 
     if (allFinite(source.emissiveFactor, 3)) {
         for (int i = 0; i < 3; ++i) {

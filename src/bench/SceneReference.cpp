@@ -7,6 +7,28 @@
 
 namespace penumbra {
 
+ReferenceMaterial referenceMaterial(const MaterialDescription& m, const RenderSettings& settings) {
+    const bool pbr = settings.material.model == int(ShadingModel::Pbr);
+    return {.albedo = m.baseColor,
+            .specular = m.specular,
+            .shininess = m.shininess,
+            .emissive = m.emissive,
+            .model = pbr ? MaterialModel::MetallicRoughness : MaterialModel::BlinnPhong,
+            .metallic = m.metallic,
+            .roughness = m.roughness};
+}
+
+ReferenceMaterial referenceMaterial(const MaterialDesc& m, const RenderSettings& settings) {
+    const bool pbr = settings.material.model == int(ShadingModel::Pbr);
+    return {.albedo = glm::vec3(m.baseColor),
+            .specular = m.specularStrength,
+            .shininess = m.shininess,
+            .emissive = m.emissive,
+            .model = pbr ? MaterialModel::MetallicRoughness : MaterialModel::BlinnPhong,
+            .metallic = m.metallic,
+            .roughness = m.roughness};
+}
+
 Result<ReferenceScene> referenceSceneOf(HierarchyContext& scene, const SceneView& view,
                                         const RenderSettings& settings) {
     ReferenceScene out;
@@ -27,13 +49,13 @@ Result<ReferenceScene> referenceSceneOf(HierarchyContext& scene, const SceneView
         }
         out.meshes.push_back({.mesh = buildPrimitiveMesh(primitive->desc),
                               .world = transform.world,
-                              .material = {.albedo = m.baseColor, .specular = m.specular, .shininess = m.shininess,
-                                           .emissive = m.emissive},
+                              .material = referenceMaterial(m, settings),
                               .castShadows = render.castShadows});
     });
     if (!failed) return failed.error();
     out.sun = {.toSun = glm::normalize(view.sunDirection), .color = view.sunColor, .intensity = view.sunIntensity};
     out.ambient = settings.sun.ambientColor * settings.sun.ambientIntensity;
+    out.energyCompensation = settings.material.energyCompensation;
     for (const LocalLight& l : view.lights) {
         if (l.spot)
             out.spotLights.push_back({.position = l.position, .direction = l.direction, .color = l.radiance,

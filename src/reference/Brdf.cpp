@@ -33,7 +33,8 @@ glm::vec3 schlick(glm::vec3 f0, float vh) {
 
 } // namespace
 
-Brdf::Brdf(const ReferenceMaterial& material) : mModel(material.model) {
+Brdf::Brdf(const ReferenceMaterial& material, const MetallicRoughnessLobe* lobe)
+    : mModel(material.model), mLobe(material.model == MaterialModel::MetallicRoughness ? lobe : nullptr) {
     const glm::vec3 base = glm::max(material.albedo, glm::vec3(0.0f));
     float specularWeight = 0.0f;
     if (mModel == MaterialModel::MetallicRoughness) {
@@ -74,9 +75,13 @@ glm::vec3 Brdf::eval(glm::vec3 n, glm::vec3 wo, glm::vec3 wi) const {
     const float nl = glm::dot(n, wi), nv = glm::dot(n, wo);
     if (!(nl > 0.0f) || !(nv > 0.0f)) return glm::vec3(0.0f);
     glm::vec3 f = mDiffuse / kPi;
+    // The diffuse layer gets what the specular one does not reflect toward the viewer.
+    if (mLobe) f *= glm::vec3(1.0f) - mLobe->specularAlbedo(nv);
     if (mSpecularChance > 0.0f) {
         const glm::vec3 h = glm::normalize(wi + wo);
-        f += specular(nl, nv, std::max(glm::dot(n, h), 0.0f), glm::dot(wo, h));
+        glm::vec3 s = specular(nl, nv, std::max(glm::dot(n, h), 0.0f), glm::dot(wo, h));
+        if (mLobe) s *= mLobe->compensation(nv);
+        f += s;
     }
     return f;
 }

@@ -68,6 +68,14 @@ Result<std::unique_ptr<PathTracer>> PathTracer::create(const ReferenceScene& sce
         tracer->mSunRadiance = sun;
     }
     tracer->mAmbient = scene.ambient;
+    auto lobe = [&](const ReferenceMaterial& m) -> std::optional<MetallicRoughnessLobe> {
+        if (m.model != MaterialModel::MetallicRoughness) return std::nullopt;
+        return MetallicRoughnessLobe(m, scene.energyCompensation);
+    };
+    auto& lobes = tracer->mLobes;
+    for (const ReferenceMesh& m : scene.meshes) lobes[size_t(SurfaceKind::Mesh)].push_back(lobe(m.material));
+    for (const ReferenceSphere& s : scene.spheres) lobes[size_t(SurfaceKind::Sphere)].push_back(lobe(s.material));
+    for (const ReferencePlane& p : scene.planes) lobes[size_t(SurfaceKind::Plane)].push_back(lobe(p.material));
     tracer->mPointLights = scene.pointLights;
     tracer->mSpotLights = scene.spotLights;
     tracer->mInvViewProj = glm::inverse(glm::dmat4(scene.proj) * glm::dmat4(scene.view));
@@ -127,7 +135,8 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
         // An interpolated normal facing away from the viewer (near silhouettes of coarse
         // meshes) would make every BRDF value 0; the geometric normal stands in for it there.
         if (!(glm::dot(n, wo) > 0.0f)) n = ng;
-        const Brdf brdf(material);
+        const auto& lobes = mLobes[size_t(hit->kind)];
+        const Brdf brdf(material, hit->object < lobes.size() && lobes[hit->object] ? &*lobes[hit->object] : nullptr);
 
         // Next-event estimation: the sun, then every point and spot light.
         if (sunPdf > 0.0f) {

@@ -12,6 +12,7 @@
 // direction not blocked by geometry; a diffuse surface under it alone has radiance a * sky.
 #include "penumbra/core/Image.h"
 #include "penumbra/core/Result.h"
+#include "reference/MetallicRoughness.h"
 #include "reference/EmbreeScene.h"
 #include "reference/ReferenceScene.h"
 
@@ -75,6 +76,8 @@ private:
     glm::vec3 mSunRadiance{0.0f};    // disc radiance, or irradiance / pi for a delta sun
     float mSunOneMinusCos = 0.0f;    // 1 - cos(half angle); 0 for a delta sun
     glm::vec3 mAmbient{0.0f};
+    // By SurfaceKind, then object: the MetallicRoughness materials' lobes (empty for the others).
+    std::array<std::vector<std::optional<MetallicRoughnessLobe>>, 3> mLobes;
     std::vector<PointLight> mPointLights;
     std::vector<SpotLight> mSpotLights;
     glm::dmat4 mInvViewProj{1.0};

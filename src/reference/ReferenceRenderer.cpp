@@ -85,6 +85,12 @@ ReferenceRenderer::ReferenceRenderer(const ReferenceScene& scene)
     }
     const float maxAbs = std::max(glm::length(lo), glm::length(hi));
     mSceneScale = std::max({glm::length(hi - lo), maxAbs, kMinSceneScale});
+    auto addLobe = [&](const ReferenceMaterial& m) {
+        if (m.model == MaterialModel::MetallicRoughness) mLobes.try_emplace(&m, m, scene.energyCompensation);
+    };
+    for (const ReferenceMaterial& m : mMeshMaterials) addLobe(m);
+    for (const ReferenceSphere& s : mSpheres) addLobe(s.material);
+    for (const ReferencePlane& p : mPlanes) addLobe(p.material);
     mAll = Bvh(std::move(all));
     mCasters = Bvh(std::move(casters));
 }
@@ -172,8 +178,13 @@ glm::vec3 ReferenceRenderer::shade(const SurfaceHit& surface, glm::vec3 toViewer
                                    bool localShadows) const {
     const ReferenceMaterial& m = *surface.material;
     const glm::vec3 n = surface.normal;
-    glm::vec3 color = mAmbient * m.albedo + m.albedo * m.emissive;
-    if (sunLit) color += mSun.color * mSun.intensity * blinnPhongDirect(n, glm::normalize(mSun.toSun), toViewer, m);
+    const auto lobe = mLobes.find(&m);
+    const MetallicRoughnessLobe* pbr = lobe == mLobes.end() ? nullptr : &lobe->second;
+    auto reflected = [&](glm::vec3 l) {
+        return pbr ? pbr->direct(n, l, toViewer) : blinnPhongDirect(n, l, toViewer, m);
+    };
+    glm::vec3 color = mAmbient * (pbr ? pbr->ambient(n, toViewer) : m.albedo) + m.albedo * m.emissive;
+    if (sunLit) color += mSun.color * mSun.intensity * reflected(glm::normalize(mSun.toSun));
     auto addLocal = [&](glm::vec3 position, glm::vec3 radiance, float range, const SpotLight* spot) {
         const glm::vec3 toLight = position - surface.position;
         const float d = glm::length(toLight);
@@ -182,7 +193,7 @@ glm::vec3 ReferenceRenderer::shade(const SurfaceHit& surface, glm::vec3 toViewer
         float scale = pointAttenuation(d, range);
         if (spot) scale *= spotCone(*spot, l);
         if (!(scale > 0.0f) || glm::dot(n, l) <= 0.0f || (localShadows && occluded(surface, l, d, offset))) return;
-        color += radiance * scale * blinnPhongDirect(n, l, toViewer, m);
+        color += radiance * scale * reflected(l);
     };
     for (const PointLight& p : mPointLights) addLocal(p.position, p.color * p.intensity, p.range, nullptr);
     for (const SpotLight& s : mSpotLights) addLocal(s.position, s.color * s.intensity, s.range, &s);

@@ -2,6 +2,7 @@
 #pragma once
 // CPU ray-traced reference: one primary ray per pixel centre, Blinn-Phong with hard shadows from
 // shadow rays. Ground truth for the GPU passes, so it shares no shading code with shaders/.
+#include "reference/MetallicRoughness.h"
 #include "penumbra/core/Image.h"
 #include "reference/Bvh.h"
 #include "reference/ReferenceScene.h"
@@ -10,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <vector>
 
 namespace penumbra {
@@ -87,6 +89,7 @@ private:
     glm::vec3 mAmbient{0.0f};
     std::vector<PointLight> mPointLights;
     std::vector<SpotLight> mSpotLights;
+    std::map<const ReferenceMaterial*, MetallicRoughnessLobe> mLobes; // of every MetallicRoughness material
     glm::dmat4 mViewProj{1.0};
     glm::dmat4 mInvViewProj{1.0};
     glm::vec3 mCameraPosition{0.0f};

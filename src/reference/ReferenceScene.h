@@ -10,7 +10,8 @@
 
 namespace penumbra {
 
-// Which BRDF the path tracer evaluates; ReferenceRenderer always shades Blinn-Phong.
+// Which BRDF a material reflects with (MetallicRoughness.h, ReferenceLighting.h; Brdf.h for the
+// path tracer).
 enum class MaterialModel { BlinnPhong, MetallicRoughness };
 
 struct ReferenceMaterial {
@@ -81,6 +82,8 @@ struct ReferenceScene {
     std::vector<ReferencePlane> planes;
     ReferenceSun sun;
     glm::vec3 ambient{0.0f}; // already scaled by the ambient intensity
+    // MetallicRoughness materials' specular lobe keeps the energy single scattering loses.
+    bool energyCompensation = true;
     std::vector<PointLight> pointLights;
     std::vector<SpotLight> spotLights;
     // Vulkan conventions as SceneView: clip depth 0..1, Y flipped (row 0 at the top). The far

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/FrameResources.h"
 
+#include "render/DfgLut.h"
+
 #include "render/ResourceManager.h"
 #include "render/vulkan/Pipelines.h"
 #include "render/vulkan/VulkanDevice.h"
@@ -20,6 +22,7 @@ constexpr VkShaderStageFlags kAll = kGraphics | VK_SHADER_STAGE_COMPUTE_BIT;
 const std::vector<BindingDesc> kFrameBindings{
     {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAll},
     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
+    {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the DFG LUT (brdf.glsl)
     {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kGraphics},
     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
     {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the shadow map's raw depth
@@ -56,6 +59,7 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
                                                {sizeof(gpu::PostPush), VK_SHADER_STAGE_FRAGMENT_BIT},
                                                "penumbra.pipelineLayout.post");
     mPool = createDescriptorPool(device, kFrameBindings, kFramesInFlight, "penumbra.pool.frame");
+    createDfgLut();
     mCapture = resources.createBuffer(kCaptureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::Readback,
                                       "penumbra.capture.positions");
     for (uint32_t i = 0; i < kFramesInFlight; ++i) {
@@ -69,6 +73,7 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
                                          MemoryUsage::Upload, n + ".water");
         writeUniformBuffer(device, f.set, 3, f.water.buffer, sizeof(gpu::WaterUniforms));
         writeStorageBuffer(device, f.set, 4, mCapture.buffer, kCaptureBytes);
+        writeImage(device, f.set, 2, mDfgLut.view, mDfgSampler);
     }
 }
 
@@ -79,6 +84,8 @@ FrameResources::~FrameResources() {
         mResources.destroyNow(f.water);
     }
     mResources.destroyNow(mCapture);
+    mResources.destroyNow(mDfgLut);
+    vkDestroySampler(dev, mDfgSampler, nullptr);
     vkDestroyDescriptorPool(dev, mPool, nullptr);
     vkDestroyPipelineLayout(dev, mSceneLayout, nullptr);
     vkDestroyPipelineLayout(dev, mPostPipelineLayout, nullptr);
@@ -89,6 +96,19 @@ FrameResources::~FrameResources() {
     vkDestroyDescriptorSetLayout(dev, mPostLayout, nullptr);
 }
 
+
+void FrameResources::createDfgLut() {
+    const DfgLut lut = computeDfgLut();
+    std::vector<uint32_t> halves(lut.texels.size());
+    for (size_t i = 0; i < halves.size(); ++i) halves[i] = glm::packHalf2x16(lut.texels[i]);
+    mDfgLut = mResources.createImage({.extent = {uint32_t(lut.size), uint32_t(lut.size)},
+                                      .format = VK_FORMAT_R16G16_SFLOAT,
+                                      .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
+                                     "penumbra.dfgLut");
+    mResources.uploadImage(mDfgLut, halves.data(), halves.size() * sizeof(uint32_t));
+    mDfgSampler = createSampler(mDevice, {.filter = VK_FILTER_LINEAR, .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE},
+                                "penumbra.sampler.dfgLut");
+}
 
 std::vector<glm::vec4> FrameResources::capturedPositions(size_t count) const {
     count = std::min<size_t>(count, kCaptureBytes / sizeof(glm::vec4));

@@ -14,7 +14,7 @@ namespace penumbra {
 class VulkanDevice;
 
 // Descriptor layouts, pipeline layouts and the per-frame uniform buffers and frame sets
-// (set 0: FrameUniforms, shadow map, water uniforms, lights).
+// (set 0: FrameUniforms, shadow map, DFG LUT, water uniforms, lights).
 class FrameResources {
 public:
     FrameResources(VulkanDevice& device, GpuResources& resources);
@@ -41,6 +41,8 @@ public:
     void setShadowMap(VkImageView view, VkSampler compareSampler, VkSampler rawSampler);
 
 private:
+    void createDfgLut();
+
     struct PerFrame {
         GpuBuffer uniforms;
         GpuBuffer water;
@@ -57,6 +59,8 @@ private:
     VkPipelineLayout mComputeLayout = VK_NULL_HANDLE;
     VkDescriptorPool mPool = VK_NULL_HANDLE;
     GpuBuffer mCapture;
+    GpuImage mDfgLut;
+    VkSampler mDfgSampler = VK_NULL_HANDLE;
     std::array<PerFrame, kFramesInFlight> mFrames;
 };
 

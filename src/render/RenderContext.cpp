@@ -405,7 +405,9 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
                         .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 4)),
                         .shadows = shadowsOn ? 1u : 0u,
                         .countLights = countLights ? 1u : 0u,
-                        .sunLit = view.sunIntensity > 0.0f ? 1u : 0u};
+                        .sunLit = view.sunIntensity > 0.0f ? 1u : 0u,
+                        .materialModel = uint32_t(std::clamp(settings.material.model, 0, 1)),
+                        .energyCompensation = settings.material.energyCompensation ? 1u : 0u};
     ScenePassInput input;
     input.opaque = base;
     input.opaque.lightMode = plan.opaqueMode;

@@ -18,7 +18,8 @@ namespace {
 
 // materialMaps() sets bit i for texture slot i of materialTextures().
 static_assert(PENUMBRA_MAP_ALBEDO == 1 << 0 && PENUMBRA_MAP_NORMAL == 1 << 1 && PENUMBRA_MAP_METAL_ROUGHNESS == 1 << 2 &&
-              PENUMBRA_MAP_EMISSIVE == 1 << 3);
+              PENUMBRA_MAP_EMISSIVE == 1 << 3 && PENUMBRA_MAP_OCCLUSION == 1 << 4 &&
+              PENUMBRA_MAP_ALPHA_MASK == 1 << kMaterialTextureSlots);
 
 VkCullModeFlags toVk(CullMode c) {
     switch (c) {
@@ -30,7 +31,7 @@ VkCullModeFlags toVk(CullMode c) {
 }
 
 PipelineKey specialized(PipelineKey key, const SceneConstants& c, const MaterialDesc& d) {
-    key.specialization = {c.debugView, c.pcfRadius, c.shadows, materialMaps(d), c.lightMode, c.countLights, c.sunLit};
+    key.specialization = sceneSpecialization(c, materialMaps(d));
     if (c.pass == MaterialPass::DepthOnly) {
         key.fragmentShader.clear();
         key.colorFormats.clear();
@@ -53,6 +54,12 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 } // namespace
 
+std::vector<uint32_t> sceneSpecialization(const SceneConstants& c, uint32_t maps) {
+    return {c.debugView, c.pcfRadius,   c.shadows,       maps,
+            c.lightMode, c.countLights, c.sunLit,        c.materialModel,
+            c.energyCompensation};
+}
+
 std::vector<BindingDesc> materialBindings() {
     std::vector<BindingDesc> bindings;
     for (uint32_t i = 0; i < kMaterialTextureSlots; ++i)
@@ -61,7 +68,7 @@ std::vector<BindingDesc> materialBindings() {
 }
 
 std::array<TextureHandle, kMaterialTextureSlots> materialTextures(const MaterialDesc& d) {
-    return {d.albedoTexture, d.normalTexture, d.metalRoughnessTexture, d.emissiveTexture};
+    return {d.albedoTexture, d.normalTexture, d.metalRoughnessTexture, d.emissiveTexture, d.occlusionTexture};
 }
 
 uint32_t materialMaps(const MaterialDesc& d) {
@@ -268,7 +275,8 @@ void ResourceManager::destroy(TextureHandle h) {
 }
 
 Result<MaterialHandle> ResourceManager::createMaterial(const MaterialDesc& desc) {
-    static constexpr const char* kSlotNames[kMaterialTextureSlots] = {"albedo", "normal", "metal-roughness", "emissive"};
+    static constexpr const char* kSlotNames[kMaterialTextureSlots] = {"albedo", "normal", "metal-roughness", "emissive",
+                                                                       "occlusion"};
     const auto handles = materialTextures(desc);
     std::array<const GpuTexture*, kMaterialTextureSlots> textures{};
     for (uint32_t i = 0; i < kMaterialTextureSlots; ++i) {

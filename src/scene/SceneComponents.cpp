@@ -19,6 +19,9 @@ MaterialDesc gpuMaterialDesc(const MaterialDescription& m, TextureHandle albedo)
     MaterialDesc desc;
     desc.name = m.name;
     desc.baseColor = glm::vec4(m.baseColor, m.opacity);
+    desc.metallic = m.metallic;
+    desc.roughness = m.roughness;
+    desc.occlusion = m.occlusion;
     desc.specularStrength = m.specular;
     desc.shininess = m.shininess;
     desc.emissive = m.emissive;

@@ -5,6 +5,8 @@
 #include "scene/SceneEntityParser.h"
 #include "scene/SceneNames.h"
 
+#include "penumbra/render/Material.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -89,7 +91,8 @@ Status parseQuality(JsonObjectReader& root, std::optional<QualityBudget>& out, J
     return {};
 }
 
-Result<MaterialDescription> parseMaterial(const Json& value, const std::string& pointer, JsonDiagnostics& diag) {
+Result<MaterialDescription> parseMaterial(const Json& value, const std::string& pointer, int version,
+                                          JsonDiagnostics& diag) {
     auto r = JsonObjectReader::open(value, pointer, diag);
     if (!r) return r.error();
     JsonObjectReader& m = *r;
@@ -99,6 +102,11 @@ Result<MaterialDescription> parseMaterial(const Json& value, const std::string& 
     PENUMBRA_SCENE_CHECK(m.readFloat("opacity", out.opacity, NumberRange::between(0.0, 1.0)));
     PENUMBRA_SCENE_CHECK(m.readFloat("specular", out.specular, NumberRange::between(0.0, 100.0)));
     PENUMBRA_SCENE_CHECK(m.readFloat("shininess", out.shininess, NumberRange::between(1.0, 4096.0)));
+    // Version 1 knew Blinn-Phong only: its materials keep the highlight their shininess gave.
+    if (version < 2) out.roughness = roughnessFromShininess(out.shininess);
+    PENUMBRA_SCENE_CHECK(m.readFloat("metallic", out.metallic, NumberRange::between(0.0, 1.0)));
+    PENUMBRA_SCENE_CHECK(m.readFloat("roughness", out.roughness, NumberRange::between(0.0, 1.0)));
+    PENUMBRA_SCENE_CHECK(m.readFloat("occlusion", out.occlusion, NumberRange::between(0.0, 1.0)));
     PENUMBRA_SCENE_CHECK(m.readFloat("emissive", out.emissive, NumberRange::between(0.0, 1.0e4)));
     PENUMBRA_SCENE_CHECK(m.readString("albedoTexture", out.albedoTexture));
     size_t cull = size_t(out.cull), blend = size_t(out.blend);
@@ -153,7 +161,7 @@ Result<SceneDescription> readScene(const Json& doc, JsonDiagnostics& diag) {
     if (!materials) return materials.error();
     if (*materials) {
         for (size_t i = 0; i < (*materials)->size(); ++i) {
-            auto m = parseMaterial((**materials)[i], childPointer(root.pointerOf("materials"), i), diag);
+            auto m = parseMaterial((**materials)[i], childPointer(root.pointerOf("materials"), i), out.version, diag);
             if (!m) return m.error();
             out.materials.push_back(std::move(*m));
         }

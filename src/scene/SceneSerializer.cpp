@@ -100,6 +100,9 @@ Json materialJson(const MaterialDescription& m) {
     out["name"] = m.name;
     out["baseColor"] = vec(m.baseColor);
     out["opacity"] = number(m.opacity);
+    out["metallic"] = number(m.metallic);
+    out["roughness"] = number(m.roughness);
+    out["occlusion"] = number(m.occlusion);
     out["specular"] = number(m.specular);
     out["shininess"] = number(m.shininess);
     out["emissive"] = number(m.emissive);

@@ -217,18 +217,18 @@ TEST_F(ModelScene, MirroredNodesStayVisibleAndLitLikeTheirOriginal) {
 }
 
 TEST(ModelMaterial, MetallicRoughnessMapsOntoBlinnPhong) {
-    const MaterialDesc rough = blinnPhongMaterial(ModelMaterial{});
+    const MaterialDesc rough = modelMaterialDesc(ModelMaterial{});
     EXPECT_EQ(rough.shininess, 2.0f);
     EXPECT_FLOAT_EQ(rough.specularStrength, 0.5f);
     EXPECT_EQ(rough.cull, CullMode::Back);
     EXPECT_EQ(rough.blend, BlendMode::Opaque);
     EXPECT_EQ(rough.emissive, 0.0f);
-    const MaterialDesc glossy = blinnPhongMaterial(ModelMaterial{.metallicFactor = 0.0f, .roughnessFactor = 0.0f});
+    const MaterialDesc glossy = modelMaterialDesc(ModelMaterial{.metallicFactor = 0.0f, .roughnessFactor = 0.0f});
     EXPECT_EQ(glossy.shininess, 2048.0f);
     EXPECT_FLOAT_EQ(glossy.specularStrength, 0.04f);
-    const MaterialDesc mid = blinnPhongMaterial(ModelMaterial{.roughnessFactor = 0.5f});
+    const MaterialDesc mid = modelMaterialDesc(ModelMaterial{.roughnessFactor = 0.5f});
     EXPECT_FLOAT_EQ(mid.shininess, 30.0f);
-    const MaterialDesc special = blinnPhongMaterial(ModelMaterial{.baseColorFactor = {0.5f, 0.5f, 0.5f, 0.25f},
+    const MaterialDesc special = modelMaterialDesc(ModelMaterial{.baseColorFactor = {0.5f, 0.5f, 0.5f, 0.25f},
                                                                   .emissiveFactor = {1.0f, 1.0f, 1.0f},
                                                                   .alphaMode = AlphaMode::Blend,
                                                                   .doubleSided = true});
@@ -238,7 +238,7 @@ TEST(ModelMaterial, MetallicRoughnessMapsOntoBlinnPhong) {
     EXPECT_EQ(special.blend, BlendMode::Alpha);
     EXPECT_TRUE(special.depthWrite) << "else the sky, drawn later, paints over it";
     EXPECT_EQ(special.cull, CullMode::None);
-    const MaterialDesc masked = blinnPhongMaterial(ModelMaterial{.alphaMode = AlphaMode::Mask, .alphaCutoff = 0.3f});
+    const MaterialDesc masked = modelMaterialDesc(ModelMaterial{.alphaMode = AlphaMode::Mask, .alphaCutoff = 0.3f});
     EXPECT_EQ(masked.blend, BlendMode::Mask);
     EXPECT_FLOAT_EQ(masked.alphaCutoff, 0.3f);
 }

@@ -20,8 +20,10 @@ bool close(glm::vec3 gpu, glm::vec3 cpu, float absTol, float relTol) {
 
 float luminance(const uint8_t* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
 
+// These expectations are the seed's Blinn-Phong (PbrTests.cpp checks the default model).
 RenderSettings isolatedSettings() {
     RenderSettings s;
+    s.material.model = int(ShadingModel::BlinnPhong);
     s.sky.enabled = false;
     s.sun.ambientColor = {0.4f, 0.5f, 0.6f};
     s.sun.ambientIntensity = 0.25f;

@@ -23,11 +23,12 @@ std::string goldenDir() {
 
 class GoldenImage : public HeadlessRenderTest {
 protected:
-    Image8 renderDemo(const std::string& name) {
+    Image8 renderDemo(const std::string& name, ShadingModel model) {
         auto loaded = buildDemoScene(name, mScene, *mRender);
         EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
         if (!loaded.ok()) return {};
         RenderSettings settings;
+        settings.material.model = int(model);
         CameraController camera;
         camera.setOrbit(loaded->focus, loaded->distance, loaded->yawDeg, loaded->pitchDeg);
         camera.apply(*mScene.get<Transform>(loaded->camera));
@@ -38,10 +39,12 @@ protected:
         return out;
     }
 
-    void check(const std::string& name) {
-        const Image8 actual = renderDemo(name);
+    // Blinn-Phong's goldens are the seed's images, kept unchanged; `name` + "-pbr" the default model's.
+    void check(const std::string& name, ShadingModel model) {
+        const Image8 actual = renderDemo(name, model);
         ASSERT_EQ(actual.width, mWidth);
-        const std::string golden = goldenDir() + "/" + name + ".png";
+        const std::string file = model == ShadingModel::Pbr ? name + "-pbr" : name;
+        const std::string golden = goldenDir() + "/" + file + ".png";
         if (const char* update = std::getenv("PENUMBRA_UPDATE_GOLDENS"); update && std::string(update) == "1") {
             ASSERT_TRUE(writePng(golden, actual).ok());
             GTEST_SKIP() << "golden updated: " << golden;
@@ -52,23 +55,33 @@ protected:
         if (r.sizeMismatch || r.fractionWithin < kRequiredFraction) {
             const std::string dir = outDir() + "/golden";
             std::filesystem::create_directories(dir);
-            writePng(dir + "/" + name + ".actual.png", actual);
-            writePng(dir + "/" + name + ".diff.png", makeDiffImage(actual, *expected, kTolerance));
-            ADD_FAILURE() << name << ": " << r.fractionWithin * 100.0 << "% of pixels within " << kTolerance
-                          << "/255 (max diff " << r.maxChannelDiff << "); wrote " << dir << "/" << name
+            writePng(dir + "/" + file + ".actual.png", actual);
+            writePng(dir + "/" + file + ".diff.png", makeDiffImage(actual, *expected, kTolerance));
+            ADD_FAILURE() << file << ": " << r.fractionWithin * 100.0 << "% of pixels within " << kTolerance
+                          << "/255 (max diff " << r.maxChannelDiff << "); wrote " << dir << "/" << file
                           << ".{actual,diff}.png";
         }
     }
 };
 
-TEST_F(GoldenImage, DefaultScene) {
+TEST_F(GoldenImage, DefaultSceneBlinnPhong) {
     createRender(256, 144);
-    check("default");
+    check("default", ShadingModel::BlinnPhong);
 }
 
-TEST_F(GoldenImage, TerrainScene) {
+TEST_F(GoldenImage, TerrainSceneBlinnPhong) {
     createRender(256, 144);
-    check("terrain");
+    check("terrain", ShadingModel::BlinnPhong);
+}
+
+TEST_F(GoldenImage, DefaultScenePbr) {
+    createRender(256, 144);
+    check("default", ShadingModel::Pbr);
+}
+
+TEST_F(GoldenImage, TerrainScenePbr) {
+    createRender(256, 144);
+    check("terrain", ShadingModel::Pbr);
 }
 
 } // namespace

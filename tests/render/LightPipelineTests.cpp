@@ -49,7 +49,14 @@ protected:
         auto mesh = mRender->createMesh(data, "object");
         ASSERT_TRUE(mesh.ok());
         addObject(*mesh, material(albedo, spec, shininess), position, scale);
-        mObjects.push_back({std::move(data), position, scale, {albedo, spec, shininess, 0.0f}});
+        // The reference shades what the GPU does: the default model (PBR) with the roughness the
+        // fixture's material() derives from the shininess.
+        mObjects.push_back({std::move(data), position, scale,
+                            {.albedo = albedo,
+                             .specular = spec,
+                             .shininess = shininess,
+                             .model = MaterialModel::MetallicRoughness,
+                             .roughness = roughnessFromShininess(shininess)}});
     }
 
     Entity point(glm::vec3 p, glm::vec3 color, float intensity, float range) {

@@ -30,6 +30,9 @@ protected:
         HeadlessRenderTest::SetUp();
         createRender(kSize, kSize);
         mSettings.sky.enabled = false;
+        // The expectations below are Lambert and Blinn-Phong terms; the metal-roughness test also
+        // runs the default model.
+        mSettings.material.model = int(ShadingModel::BlinnPhong);
         mSettings.sun.ambientIntensity = 0.0f;
         mSettings.sun.intensity = 1.0f;
         mSettings.sun.color = glm::vec3(1.0f);
@@ -121,27 +124,35 @@ TEST_F(MaterialMaps, MetalRoughnessMapGivesTheTermsOfItsTexel) {
     MaterialDesc mapped;
     mapped.baseColor = {0.5f, 0.3f, 0.2f, 1.0f};
     mapped.metalRoughnessTexture = texture(solid(2, 2, texel), false);
-    mapped.metallicFactor = 1.0f;
-    mapped.roughnessFactor = 0.8f;
+    mapped.metallic = 1.0f;
+    mapped.roughness = 0.8f;
     MaterialDesc constant = mapped;
     constant.metalRoughnessTexture = {};
-    const BlinnPhongTerms terms = blinnPhongFromMetalRoughness(texel.b / 255.0f, 0.8f * texel.g / 255.0f);
+    constant.metallic = texel.b / 255.0f;
+    constant.roughness = 0.8f * texel.g / 255.0f;
+    const BlinnPhongTerms terms = blinnPhongFromMetalRoughness(constant.metallic, constant.roughness);
     constant.specularStrength = terms.specularStrength;
     constant.shininess = terms.shininess;
-    Entity e = addObject(*sphere, create(constant), {0, 0, 0});
-    const ImageF want = render(LightPipeline::Forward);
-    mScene.destroyEntity(e);
-    e = addObject(*sphere, create(mapped), {0, 0, 0});
-    for (LightPipeline p : kPipelines) {
-        const ImageF got = render(p);
-        EXPECT_LT(largestDifference(got, want), 2e-3f) << lightPipelineName(p);
-    }
-    mScene.destroyEntity(e);
     MaterialDesc rougher = mapped;
     rougher.metalRoughnessTexture = texture(solid(2, 2, {0, 250, 200, 255}), false);
-    e = addObject(*sphere, create(rougher), {0, 0, 0});
-    const ImageF other = render(LightPipeline::Forward);
-    EXPECT_GT(largestDifference(other, want), 0.05f) << "the texel must matter";
+    const MaterialHandle materials[] = {create(constant), create(mapped), create(rougher)};
+    for (ShadingModel model : {ShadingModel::BlinnPhong, ShadingModel::Pbr}) {
+        SCOPED_TRACE(model == ShadingModel::Pbr ? "pbr" : "blinnphong");
+        mSettings.material.model = int(model);
+        Entity e = addObject(*sphere, materials[0], {0, 0, 0});
+        const ImageF want = render(LightPipeline::Forward);
+        mScene.destroyEntity(e);
+        e = addObject(*sphere, materials[1], {0, 0, 0});
+        for (LightPipeline p : kPipelines) {
+            // The G-buffer keeps PBR roughness in 8 bits.
+            const float tolerance = model == ShadingModel::Pbr && p == LightPipeline::Deferred ? 2e-2f : 2e-3f;
+            EXPECT_LT(largestDifference(render(p), want), tolerance) << lightPipelineName(p);
+        }
+        mScene.destroyEntity(e);
+        e = addObject(*sphere, materials[2], {0, 0, 0});
+        EXPECT_GT(largestDifference(render(LightPipeline::Forward), want), 0.05f) << "the texel must matter";
+        mScene.destroyEntity(e);
+    }
 }
 
 // Emission = emissiveColor * the sRGB-decoded emissive texel, on a black surface without light.

@@ -96,6 +96,7 @@ TEST_F(Stability, OverheadSunParallelToUpGivesAValidShadowMap) {
 // the sky's sun disc and glow are gone.
 TEST_F(Stability, SunBelowTheHorizonLeavesOnlyAmbientLight) {
     RenderSettings s;
+    s.material.model = int(ShadingModel::BlinnPhong); // ambient * albedo, exactly
     s.sky.enabled = false;
     aim(sunFrom(30.0f, -10.0f));
     renderOnce(mCamera, s, {.hdr = true});
@@ -131,7 +132,8 @@ TEST_F(Stability, SunBelowTheHorizonLightsNoWallAndSkipsTheShadowMap) {
         return glm::vec3(mRender->capturedHdr().at(uint32_t((ndc.x * 0.5f + 0.5f) * float(mWidth)),
                                                     uint32_t((ndc.y * 0.5f + 0.5f) * float(mHeight))));
     };
-    const glm::vec3 ambient = s.sun.ambientColor * s.sun.ambientIntensity * 0.5f; // albedo 0.5
+    // What the wall reflects of the ambient light alone (any material model): the sun far below.
+    const glm::vec3 ambient = wall(-60.0f);
     const uint64_t before = mRender->stats().shadowRenders;
     EXPECT_GT(wall(3.0f).r, 2.0f * ambient.r) << "a sun 3 degrees up lights the wall facing it";
     EXPECT_EQ(mRender->stats().shadowRenders, before + 1);

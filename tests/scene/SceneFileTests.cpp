@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Scene files: parsing, error locations, round trips, limits and the atomic save (CPU only).
 #include "penumbra/core/ParameterRegistry.h"
+#include "penumbra/render/Material.h"
 #include "scene/SafeFileIo.h"
 #include "scene/SceneFile.h"
 #include "scene/SceneSettings.h"
@@ -226,13 +227,37 @@ TEST(SceneFile, UnknownKeysAreWarningsWithTheirPointer) {
 
 TEST(SceneFile, NewerVersionIsRefusedBeforeAnythingElse) {
     const std::string newer = R"({"format": "penumbra-scene", "version": 7, "entities": "a newer layout"})";
-    EXPECT_EQ(errorOf(newer), "x.json: written by a newer Penumbra: version 7, this build reads up to 1");
+    const std::string upTo = "this build reads up to " + std::to_string(kSceneFormatVersion);
+    EXPECT_EQ(errorOf(newer), "x.json: written by a newer Penumbra: version 7, " + upTo);
     TempDir dir;
     const std::string path = dir.path() + "/newer.json";
     writeText(path, newer);
     auto loaded = loadSceneFile(path);
     ASSERT_FALSE(loaded.ok());
-    EXPECT_EQ(loaded.error().message, path + ": written by a newer Penumbra: version 7, this build reads up to 1");
+    EXPECT_EQ(loaded.error().message, path + ": written by a newer Penumbra: version 7, " + upTo);
+}
+
+// Version 1 knew Blinn-Phong only: its materials get the roughness their shininess stands for;
+// version 2 files say what they mean, and leave out what keeps its default.
+TEST(SceneFile, VersionOneMaterialsMigrateToThePhysicallyBasedModel) {
+    auto v1 = parseScene(scene(R"("materials": [{"shininess": 64, "specular": 0.7}, {}])"), "x.json");
+    ASSERT_TRUE(v1.ok()) << v1.error().message;
+    EXPECT_EQ(v1->version, 1);
+    EXPECT_FLOAT_EQ(v1->materials[0].roughness, roughnessFromShininess(64.0f));
+    EXPECT_NEAR(v1->materials[0].roughness, 0.4172f, 1e-4f); // (2 / 66)^(1/4)
+    EXPECT_FLOAT_EQ(v1->materials[1].roughness, roughnessFromShininess(32.0f));
+    EXPECT_EQ(v1->materials[0].metallic, 0.0f);
+    EXPECT_EQ(v1->materials[0].specular, 0.7f);
+    auto v2 = parseScene(R"({"format": "penumbra-scene", "version": 2, "materials": [{"shininess": 64},
+                          {"metallic": 1, "roughness": 0.25, "occlusion": 0.5}]})",
+                         "x.json");
+    ASSERT_TRUE(v2.ok()) << v2.error().message;
+    EXPECT_EQ(v2->materials[0].roughness, 0.5f);
+    EXPECT_EQ(v2->materials[1].metallic, 1.0f);
+    EXPECT_EQ(v2->materials[1].roughness, 0.25f);
+    EXPECT_EQ(v2->materials[1].occlusion, 0.5f);
+    EXPECT_EQ(errorOf(scene(R"("materials": [{"roughness": 1.5}])")),
+              "x.json: /materials/0/roughness: expected a finite number in [0, 1], got 1.5");
 }
 
 TEST(SceneFile, SaveRefusesToOverwriteANewerFile) {
@@ -243,7 +268,8 @@ TEST(SceneFile, SaveRefusesToOverwriteANewerFile) {
     Status s = saveSceneFileAtomic(path, richScene());
     ASSERT_FALSE(s.ok());
     EXPECT_EQ(s.error().message,
-              path + ": not overwriting it: written by a newer Penumbra: version 7, this build reads up to 1");
+              path + ": not overwriting it: written by a newer Penumbra: version 7, this build reads up to " +
+                  std::to_string(kSceneFormatVersion));
     EXPECT_EQ(readText(path), newer);
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"newer.json"});
 }

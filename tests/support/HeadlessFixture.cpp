@@ -55,6 +55,7 @@ MaterialHandle HeadlessRenderTest::material(glm::vec3 albedo, float specular, fl
     d.baseColor = glm::vec4(albedo, 1.0f);
     d.specularStrength = specular;
     d.shininess = shininess;
+    d.roughness = roughnessFromShininess(shininess); // the same highlight under PBR
     auto m = mRender->createMaterial(d);
     EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
     return m.ok() ? *m : MaterialHandle{};

@@ -32,6 +32,8 @@ struct ModelMaterial {
     float normalScale = 1.0f;
     glm::vec3 emissiveFactor{0.0f};
     int emissiveTexture = -1;
+    int occlusionTexture = -1; // R channel (often the metal-roughness texture's)
+    float occlusionStrength = 1.0f;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;

@@ -12,7 +12,9 @@
 namespace penumbra {
 
 // The scene file format version this build writes and the newest it reads.
-inline constexpr int kSceneFormatVersion = 1;
+// 2: materials are physically based (metallic, roughness, occlusion); version 1 files get the
+// roughness their shininess stands for.
+inline constexpr int kSceneFormatVersion = 2;
 
 enum class PrimitiveKind : uint8_t { Cube, Sphere, Plane, Quad, Heightmap };
 
@@ -60,7 +62,10 @@ struct MaterialDescription {
     std::string name = "material";
     glm::vec3 baseColor{0.8f}; // linear
     float opacity = 1.0f;
-    float specular = 0.5f;
+    float metallic = 0.0f;  // PBR, [0, 1]
+    float roughness = 0.5f; // PBR, perceptual, [0, 1]
+    float occlusion = 1.0f; // PBR: the fraction of ambient light that reaches the surface, [0, 1]
+    float specular = 0.5f;  // Blinn-Phong
     float shininess = 32.0f;
     float emissive = 0.0f;
     std::string albedoTexture; // relative to the scene file's folder (or absolute); empty: none

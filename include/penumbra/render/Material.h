@@ -30,6 +30,11 @@ struct MaterialDesc {
     PassKind pass = PassKind::Scene;
 
     glm::vec4 baseColor{0.8f, 0.8f, 0.8f, 1.0f}; // linear
+    // ShadingModel::Pbr: glTF metallic-roughness (perceptual roughness; alpha = roughness^2).
+    float metallic = 0.0f;
+    float roughness = 0.5f;
+    float occlusion = 1.0f; // the fraction of ambient light reaching the surface (times the texture's)
+    // ShadingModel::BlinnPhong.
     float specularStrength = 0.5f;
     float shininess = 32.0f;
     float emissive = 0.0f;       // emitted radiance = albedo * emissive + emissiveColor * emissiveTexture
@@ -39,13 +44,14 @@ struct MaterialDesc {
     // Tangent-space normal map (linear RGB, glTF conventions: +Y up, scaled in xy by normalScale).
     TextureHandle normalTexture;
     float normalScale = 1.0f;
-    // glTF metallic-roughness texture (linear; G = roughness, B = metalness), multiplied by the
-    // factors below and mapped per pixel onto specularStrength and shininess as
-    // blinnPhongFromMetalRoughness does; without it specularStrength and shininess hold.
+    // glTF metallic-roughness texture (linear; G = roughness, B = metalness), multiplying metallic
+    // and roughness; under Blinn-Phong the products are mapped per pixel onto specularStrength
+    // and shininess as blinnPhongFromMetalRoughness does (without it those two hold).
     TextureHandle metalRoughnessTexture;
-    float metallicFactor = 1.0f;
-    float roughnessFactor = 1.0f;
     TextureHandle emissiveTexture; // sRGB; null: emissiveColor alone
+    // glTF occlusion of ambient light (linear, R): 1 + occlusionStrength * (R - 1). PBR only.
+    TextureHandle occlusionTexture;
+    float occlusionStrength = 1.0f;
 };
 
 // The Blinn-Phong terms a metallic-roughness surface is drawn with: rougher means a wider, weaker
@@ -56,5 +62,8 @@ struct BlinnPhongTerms {
     float shininess;
 };
 BlinnPhongTerms blinnPhongFromMetalRoughness(float metallic, float roughness);
+// The perceptual roughness whose GGX lobe a Blinn-Phong exponent stands for (the inverse of the
+// mapping above: alpha^2 = 2 / (shininess + 2)), for materials authored with a shininess.
+float roughnessFromShininess(float shininess);
 
 } // namespace penumbra

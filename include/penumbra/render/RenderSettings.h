@@ -14,6 +14,15 @@ enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, Lig
 enum class LightPipeline : int { Auto = 0, Forward, ForwardPlus, Deferred, Clustered };
 const char* lightPipelineName(LightPipeline p);
 
+// The reflection model of every surface (brdf.glsl).
+enum class ShadingModel : int { Pbr = 0, BlinnPhong = 1 };
+
+struct MaterialSettings {
+    int model = static_cast<int>(ShadingModel::Pbr);
+    // Scale the GGX lobe so rough metals keep the energy single scattering loses.
+    bool energyCompensation = true;
+};
+
 struct SunSettings {
     float azimuthDeg = 120.0f;  // 0 = toward +Z, 90 = toward +X
     float elevationDeg = 40.0f; // above the horizon; negative = below
@@ -75,6 +84,7 @@ struct LightsSceneSettings {
 // Every value the editor and `--set` can change. Plain data; the ParameterRegistry binds keys to it.
 struct RenderSettings {
     SunSettings sun;
+    MaterialSettings material;
     ShadowSettings shadow;
     PostSettings post;
     SkySettings sky;

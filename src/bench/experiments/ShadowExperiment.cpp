@@ -7,6 +7,7 @@
 // share of the disc each pixel's surface sees (PathTracer::sunVisibility, Embree).
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
+#include "bench/SceneReference.h"
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/Primitives.h"
 #include "reference/ImageMetrics.h"
@@ -92,7 +93,7 @@ public:
             MaterialDesc d;
             d.name = std::string("bench.") + spec.name;
             d.baseColor = glm::vec4(spec.albedo, 1.0f);
-            o.material = {.albedo = spec.albedo, .specular = d.specularStrength, .shininess = d.shininess, .emissive = d.emissive};
+            o.material = referenceMaterial(d, c.settings());
             auto material = c.render().createMaterial(d);
             if (!material) return material.error();
             o.gpuMaterial = *material;

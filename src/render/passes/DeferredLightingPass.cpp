@@ -12,7 +12,7 @@ namespace penumbra {
 
 bool DeferredLightingPass::record(VkCommandBuffer cmd, const SceneConstants& c, bool fragment, VkDescriptorSet frameSet,
                                   SceneTargets& targets) {
-    const std::vector<uint32_t> spec{c.debugView, c.pcfRadius, c.shadows, 0u, c.lightMode, c.countLights, c.sunLit};
+    const std::vector<uint32_t> spec = sceneSpecialization(c, 0u);
     const PipelineKey key = fragment ? PipelineKey{.vertexShader = "fullscreen.vert",
                                                    .fragmentShader = "deferred.frag",
                                                    .vertexInput = VertexInput::None,

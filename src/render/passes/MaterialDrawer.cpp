@@ -25,8 +25,8 @@ bool MaterialDrawer::draw(const DrawItem& d, const SceneConstants& constants) {
     push.model = d.world;
     push.baseColor = m.baseColor;
     push.material = {m.specularStrength, m.shininess, m.alphaCutoff, m.emissive};
-    push.maps = {m.normalScale, m.metallicFactor, m.roughnessFactor, 0.0f};
-    push.emissiveColor = glm::vec4(m.emissiveColor, 0.0f);
+    push.maps = {m.normalScale, m.metallic, m.roughness, m.occlusion};
+    push.emissiveColor = glm::vec4(m.emissiveColor, m.occlusionStrength);
     vkCmdPushConstants(mCmd, mLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(mCmd, 0, 1, &mesh->vertices.buffer, &offset);
