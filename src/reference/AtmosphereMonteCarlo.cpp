@@ -64,6 +64,18 @@ double maxComponent(glm::dvec3 v) { return std::max({v.x, v.y, v.z}); }
 
 } // namespace
 
+double scatteringDirectionPdf(double cosTheta, double pRayleigh, double g) {
+    return pRayleigh / (4.0 * kPiD) + (1.0 - pRayleigh) * henyeyGreensteinPhase(cosTheta, g);
+}
+
+ScatteringSample sampleScatteringDirection(glm::dvec3 dir, double pRayleigh, double g, double u0, double u1, double u2) {
+    const double cosTheta = u0 < pRayleigh ? 1.0 - 2.0 * u1 : sampleHenyeyGreensteinCos(g, u1);
+    ScatteringSample s;
+    s.direction = aroundAxis(dir, cosTheta, u2);
+    s.pdf = scatteringDirectionPdf(glm::dot(dir, s.direction), pRayleigh, g);
+    return s;
+}
+
 glm::dvec3 AtmosphereReference::tracePath(glm::dvec3 pos, glm::dvec3 viewDir, glm::dvec3 sunDir, uint64_t stream,
                                           uint32_t sample) const {
     AtmosphereRng rng(mOptions.seed, stream, sample);
@@ -103,14 +115,12 @@ glm::dvec3 AtmosphereReference::tracePath(glm::dvec3 pos, glm::dvec3 viewDir, gl
             const double wr = glm::dot(throughput, m.rayleighScattering);
             const double wm = m.mieScattering * (throughput.x + throughput.y + throughput.z);
             const double pRayleigh = wr + wm > 0.0 ? wr / (wr + wm) : 0.5;
-            const double cosNew =
-                rng.next() < pRayleigh ? 1.0 - 2.0 * rng.next() : sampleHenyeyGreensteinCos(g, rng.next());
-            const glm::dvec3 next = aroundAxis(d, cosNew, rng.next());
-            const double c = glm::dot(d, next);
-            const double pdf = pRayleigh / (4.0 * kPiD) + (1.0 - pRayleigh) * henyeyGreensteinPhase(c, g);
-            throughput *= (m.rayleighScattering * rayleighPhase(c) + m.mieScattering * cornetteShanksPhase(c, g)) / pdf;
+            const double u0 = rng.next(), u1 = rng.next(), u2 = rng.next();
+            const ScatteringSample next = sampleScatteringDirection(d, pRayleigh, g, u0, u1, u2);
+            const double c = glm::dot(d, next.direction);
+            throughput *= (m.rayleighScattering * rayleighPhase(c) + m.mieScattering * cornetteShanksPhase(c, g)) / next.pdf;
             o = x;
-            d = next;
+            d = next.direction;
         } else if (s.hitsGround) {
             const glm::dvec3 x = o + s.end * d, n = glm::normalize(x);
             const double cosSun = glm::dot(n, sunDir);

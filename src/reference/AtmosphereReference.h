@@ -49,6 +49,16 @@ double rayleighPhase(double cosTheta);                           // 3/(16 pi) (1
 double cornetteShanksPhase(double cosTheta, double g);           // Hillaire's and Bruneton's Mie phase
 double henyeyGreensteinPhase(double cosTheta, double g);         // the proposal used to sample it
 
+// The Monte Carlo estimator's proposal for a new direction after scattering along dir: the
+// uniform sphere (for Rayleigh) with probability pRayleigh, else Henyey-Greenstein with g about dir
+// (for Cornette-Shanks). u0..u2 uniform in [0, 1); pdf is the mixture's density at the result.
+struct ScatteringSample {
+    glm::dvec3 direction{0.0};
+    double pdf = 0.0;
+};
+ScatteringSample sampleScatteringDirection(glm::dvec3 dir, double pRayleigh, double g, double u0, double u1, double u2);
+double scatteringDirectionPdf(double cosTheta, double pRayleigh, double g);
+
 // The camera `altitude` metres above the ground at the north pole: (0, bottomRadius + altitude, 0).
 glm::dvec3 positionAtAltitude(const AtmosphereParams& params, double altitude);
 // Unit direction `elevationDeg` above the local horizon at the north pole, `azimuthDeg` from -z

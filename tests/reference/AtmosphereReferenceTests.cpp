@@ -158,6 +158,42 @@ TEST(AtmospherePhaseTest, PhaseFunctionsIntegrateToOneOverTheSphere) {
     for (double c : {-1.0, -0.3, 0.2, 1.0}) EXPECT_NEAR(cornetteShanksPhase(c, 0.0), rayleighPhase(c), 1e-15);
 }
 
+// The path tracer's direction proposal: a normalised density that its samples follow, so that
+// phase / pdf averages to the phase function's integral, 1.
+TEST(AtmospherePhaseTest, ScatteringDirectionSamplesFollowTheirPdf) {
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(0.2, -0.5, 0.8));
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    for (auto [pRayleigh, g] : {std::pair{0.7, 0.8}, {0.2, 0.8}, {0.5, -0.4}}) {
+        EXPECT_NEAR(2.0 * kPiD * bruteForce(2.0, 200000, [&](double t) { return scatteringDirectionPdf(t - 1.0, pRayleigh, g); }),
+                    1.0, 1e-6);
+        const int n = 200000, bins = 8;
+        int histogram[bins] = {};
+        double sumR = 0.0, sumM = 0.0, sumM2 = 0.0;
+        for (int i = 0; i < n; ++i) {
+            const ScatteringSample s = sampleScatteringDirection(dir, pRayleigh, g, uniform(rng), uniform(rng), uniform(rng));
+            const double c = glm::dot(dir, s.direction);
+            EXPECT_NEAR(glm::length(s.direction), 1.0, 1e-12);
+            EXPECT_NEAR(s.pdf, scatteringDirectionPdf(c, pRayleigh, g), 1e-9 * s.pdf);
+            histogram[std::min(bins - 1, int((c + 1.0) * 0.5 * bins))]++;
+            sumR += rayleighPhase(c) / s.pdf;
+            const double m = cornetteShanksPhase(c, g) / s.pdf;
+            sumM += m;
+            sumM2 += m * m;
+        }
+        const double meanM = sumM / n, seM = std::sqrt((sumM2 / n - meanM * meanM) / n);
+        EXPECT_NEAR(sumR / n, 1.0, 0.01);
+        EXPECT_NEAR(meanM, 1.0, 4.0 * seM + 1e-4) << pRayleigh << " " << g;
+        for (int b = 0; b < bins; ++b) {
+            const double lo = -1.0 + 2.0 * b / bins;
+            const double expected = n * 2.0 * kPiD * bruteForce(2.0 / bins, 2000, [&](double t) {
+                return scatteringDirectionPdf(lo + t, pRayleigh, g);
+            });
+            EXPECT_NEAR(histogram[b], expected, 4.0 * std::sqrt(expected) + 1.0) << b;
+        }
+    }
+}
+
 TEST(AtmosphereSingleScatteringTest, OpticallyThinAtmosphereMatchesTheFirstOrderFormula) {
     // Coefficients times 1e-4: every transmittance is 1 - O(tau), so single scattering is the
     // column of scattering coefficient times phase (plus the ground, albedo / pi * cos) to a
@@ -234,6 +270,21 @@ TEST(AtmosphereSingleScatteringTest, SunEighteenDegreesBelowTheHorizonGivesNight
         }
     std::printf("brightest night sky / noon zenith: %.2e\n", worst);
     EXPECT_LT(worst, 1e-3);
+}
+
+TEST(AtmosphereSingleScatteringTest, ACameraInSpaceSeesWhatTheTopOfTheAtmosphereSees) {
+    const AtmosphereParams p;
+    const AtmosphereReference atmosphere = make(p);
+    const glm::dvec3 sun = directionFromElevationAzimuth(25.0, 0.0);
+    const glm::dvec3 space = positionAtAltitude(p, 1000e3), dir = glm::normalize(glm::dvec3(0.3, -1.0, 0.1));
+    // Where the ray enters the atmosphere: nothing lies between there and the camera.
+    const double b = glm::dot(space, dir), c = glm::dot(space, space) - p.topRadius * p.topRadius;
+    const glm::dvec3 entry = space + (-b - std::sqrt(b * b - c)) * dir;
+    const glm::dvec3 far = atmosphere.singleScattering(space, dir, sun), near = atmosphere.singleScattering(entry, dir, sun);
+    EXPECT_GT(far.b, 0.0);
+    EXPECT_LT(maxRelativeError(far, near), 1e-9);
+    // A ray that passes the planet by sees black.
+    EXPECT_EQ(atmosphere.singleScattering(space, {1.0, 0.0, 0.0}, sun), glm::dvec3(0.0));
 }
 
 } // namespace
