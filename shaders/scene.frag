@@ -3,6 +3,7 @@
 #include "common.glsl"
 #include "lighting.glsl"
 #include "lights.glsl"
+#include "sky_luts.glsl"
 
 layout(push_constant) uniform Push { DrawPush draw; };
 #include "material.glsl"
@@ -49,6 +50,7 @@ void main() {
     uint evaluated;
     color += localLighting(inWorldPos, n, v, shading, evaluated);
     color += surface.emission;
+    color = withAerialPerspective(color, gl_FragCoord.xy, length(inWorldPos - frame.cameraPosition.xyz) * atmosphere.radii.z);
     if (kCountLights) atomicAdd(counters.evaluated[uint(gl_FragCoord.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 
     const int view = kDebugView;

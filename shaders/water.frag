@@ -3,6 +3,7 @@
 #include "common.glsl"
 #include "gerstner.glsl"
 #include "lighting.glsl"
+#include "sky_luts.glsl"
 
 layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
 layout(push_constant) uniform Push { DrawPush draw; };
@@ -20,7 +21,7 @@ void main() {
     float cosTheta = clamp(dot(n, v), 0.0, 1.0);
     float f0 = water.deepColor.w;
     float fresnel = f0 + (1.0 - f0) * pow(1.0 - cosTheta, 5.0);
-    vec3 reflected = skyRadiance(reflect(-v, n));
+    vec3 reflected = environmentRadiance(reflect(-v, n));
 
     // Depth colour: light travels further through the water at grazing angles, so the body
     // colour goes from the shallow tint toward the deep one with the optical path.
@@ -45,6 +46,7 @@ void main() {
     }
     vec3 color = mix(lit, reflected, fresnel) + shadow * sun * highlight;
 
+    color = withAerialPerspective(color, gl_FragCoord.xy, length(inWorldPos - frame.cameraPosition.xyz) * atmosphere.radii.z);
     if (kDebugView == PENUMBRA_DEBUG_NORMALS) color = n * 0.5 + 0.5;
     outColor = vec4(color, 1.0);
 }

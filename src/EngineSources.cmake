@@ -10,6 +10,8 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/ResourceManager.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/Material.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/DfgLut.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/AtmosphereModel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/AtmospherePass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/CameraRelative.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ShadowPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ScenePass.cpp
@@ -89,6 +91,8 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowBiasExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/BrdfExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/AtmosphereExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsSceneRig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/RasterComputeExperiment.cpp
@@ -99,6 +103,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/FloorModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/BenchScene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/SceneReference.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/SkyComparison.cpp
 )
 
 # The only files that include GLFW (and ImGui's GLFW backend).

@@ -5,6 +5,7 @@
 // them when the tile's list overflowed): what deferred.comp and deferred.frag both run, so the
 // raster and compute passes give the same image. Needs common.glsl, lighting.glsl, lights.glsl,
 // gbuffer.glsl.
+#include "sky_luts.glsl"
 
 layout(constant_id = 0) const int kDebugView = PENUMBRA_DEBUG_NONE;
 // PENUMBRA_LIGHTS_TILES: the Forward+ tile lists; ALL: every light, no lists (few lights).
@@ -48,6 +49,7 @@ vec4 shadeDeferred(ivec2 px) {
     uint evaluated = kLightMode == PENUMBRA_LIGHTS_NONE ? 0u : overflowed ? lightCount() : listed;
     color += sumLocalLights(cell, !overflowed, evaluated, p, n, v, shading);
     color += albedo * emission;
+    color = withAerialPerspective(color, fragCoord, length(p - frame.cameraPosition.xyz) * atmosphere.radii.z);
     if (kCountLights) atomicAdd(counters.evaluated[uint(px.x) % uint(PENUMBRA_EVAL_COUNTERS)], evaluated);
 
     const int view = kDebugView;

@@ -118,6 +118,19 @@ struct DrawPush {
                           // w = occlusion texture strength
 };
 
+// The atmosphere (Hillaire 2020) in km: RenderSettings::atmosphere as the LUT shaders read it.
+struct AtmosphereUniforms {
+    vec4 radii;          // x = bottom (ground), y = top radius (km), z = km per world unit
+    vec4 rayleigh;       // rgb scattering at the ground (1/km), w = scale height (km)
+    vec4 mie;            // x = scattering, y = extinction at the ground (1/km), z = scale height (km), w = anisotropy g
+    vec4 ozone;          // rgb absorption at the layer's peak (1/km)
+    vec4 ozoneLayer;     // x = peak altitude, y = half width of the tent (km)
+    vec4 groundAlbedo;   // rgb
+    vec4 camera;         // xyz = the camera relative to the planet's centre (km)
+    vec4 sunIlluminance; // rgb = the sun's illuminance above the atmosphere (the sun's radiance scale times pi), w = angular radius (rad)
+    vec4 aerial;         // x = depth range of the aerial-perspective froxels (km), y = their slices
+};
+
 struct PostPush {
     vec4 params;          // x = exposure multiplier (2^EV), y = tone mapper, z = white point (Reinhard, Hable), w = debug NaN view
     vec4 grading;         // x = hue shift (turns), y = saturation scale, z = value scale, w = 1 if grading is on
@@ -131,6 +144,7 @@ static_assert(sizeof(penumbra::gpu::DrawPush) == 128); // the smallest maxPushCo
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);
 static_assert(PENUMBRA_MAX_WAVES == penumbra::kMaxGerstnerWaves);
 static_assert(sizeof(penumbra::gpu::PostPush) == 32);
+static_assert(sizeof(penumbra::gpu::AtmosphereUniforms) == 9 * 16);
 #endif
 
 #endif

@@ -202,7 +202,8 @@ Status buildLights(SceneBuilder& b, LoadedScene& out) {
     out.distance = 34.0f;
     out.yawDeg = 30.0f;
     out.pitchDeg = -38.0f;
-    out.settings = {{"sun.elevation", "-4"}, {"sun.intensity", "0.05"}, {"sun.ambient", "0.05"}, {"post.exposure", "0.5"}};
+    // Civil twilight: the sun 4 degrees down lights only the sky (SceneView::sunIntensity fades it).
+    out.settings = {{"sun.elevation", "-4"}, {"sun.ambient", "0.05"}, {"post.exposure", "0.5"}};
     return {};
 }
 

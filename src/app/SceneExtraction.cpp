@@ -51,8 +51,9 @@ SceneView extractSceneView(HierarchyContext& scene, Entity camera, float aspect,
         view.sunDirection = glm::normalize(glm::vec3(t.world[2])); // +Z axis points toward the sun
         view.sunColor = light.color;
         view.sunIntensity = light.intensity * sunAboveHorizon(view.sunDirection.y);
+        view.sunLightIntensity = light.intensity;
     });
-    if (!haveSun) view.sunIntensity = 0.0f;
+    if (!haveSun) view.sunIntensity = view.sunLightIntensity = 0.0f;
 
     glm::vec3 lo(1e30f), hi(-1e30f);
     scene.each<Render, Transform>([&](Entity, Render& r, Transform& t) {

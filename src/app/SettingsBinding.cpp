@@ -48,6 +48,36 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
               "cheapest shadow settings meeting the scene's accuracy budget, from this device's quality profile");
 
     r.addBool("sky.enabled", &s.sky.enabled, "draw the sky");
+    r.addEnum("sky.model", &s.sky.model, {"physical", "gradient"},
+              "physical: Hillaire 2020's atmosphere (sky, sun colour, aerial perspective); gradient: the seed's painted sky");
+    AtmosphereSettings& a = s.atmosphere;
+    r.addFloat("atmosphere.planetRadius", &a.planetRadiusKm, 1.0f, 1.0e5f, "planet radius in km");
+    r.addFloat("atmosphere.height", &a.heightKm, 1.0f, 1000.0f, "atmosphere thickness in km");
+    r.addColor("atmosphere.rayleighScattering", &a.rayleighScattering, "Rayleigh scattering at the ground, per Mm");
+    r.addFloat("atmosphere.rayleighScaleHeight", &a.rayleighScaleHeightKm, 0.1f, 100.0f, "Rayleigh scale height in km");
+    r.addFloat("atmosphere.mieScattering", &a.mieScattering, 0.0f, 1000.0f, "Mie scattering at the ground, per Mm");
+    r.addFloat("atmosphere.mieAbsorption", &a.mieAbsorption, 0.0f, 1000.0f, "Mie absorption at the ground, per Mm");
+    r.addFloat("atmosphere.mieScaleHeight", &a.mieScaleHeightKm, 0.01f, 100.0f, "Mie scale height in km");
+    r.addFloat("atmosphere.mieAnisotropy", &a.mieAnisotropy, -0.99f, 0.99f, "Mie phase anisotropy g (Cornette-Shanks)");
+    r.addColor("atmosphere.ozoneAbsorption", &a.ozoneAbsorption, "ozone absorption at the layer's peak, per Mm");
+    r.addFloat("atmosphere.ozonePeak", &a.ozonePeakKm, 0.0f, 1000.0f, "altitude of the ozone layer's peak in km");
+    r.addFloat("atmosphere.ozoneHalfWidth", &a.ozoneHalfWidthKm, 0.1f, 1000.0f, "half width of the ozone layer in km");
+    r.addColor("atmosphere.groundAlbedo", &a.groundAlbedo, "the planet's ground reflectance (multiple scattering)");
+    r.addFloat("atmosphere.metresPerUnit", &a.metresPerUnit, 1e-3f, 1e6f, "world units in metres");
+    r.addInt("atmosphere.transmittanceWidth", &a.transmittanceWidth, 8, 1024, "transmittance LUT width");
+    r.addInt("atmosphere.transmittanceHeight", &a.transmittanceHeight, 4, 1024, "transmittance LUT height");
+    r.addInt("atmosphere.multiScatteringSize", &a.multiScatteringSize, 4, 256, "multiple-scattering LUT size");
+    r.addInt("atmosphere.skyViewWidth", &a.skyViewWidth, 8, 1024, "sky-view LUT width");
+    r.addInt("atmosphere.skyViewHeight", &a.skyViewHeight, 8, 1024, "sky-view LUT height");
+    r.addInt("atmosphere.aerialSize", &a.aerialSize, 4, 128, "aerial-perspective froxels across the screen");
+    r.addInt("atmosphere.aerialSlices", &a.aerialSlices, 4, 128, "aerial-perspective depth slices");
+    r.addFloat("atmosphere.aerialRange", &a.aerialRangeKm, 0.1f, 1000.0f, "aerial-perspective depth range in km");
+    r.addInt("atmosphere.transmittanceSteps", &a.transmittanceSteps, 4, 512, "ray-march steps per transmittance texel");
+    r.addInt("atmosphere.skyViewSteps", &a.skyViewSteps, 4, 512, "ray-march steps per sky-view texel");
+    r.addEnum("atmosphere.aerialPerspective", &a.aerialPerspective, {"auto", "on", "off"},
+              "haze on surfaces (auto: when the scene reaches farther than 1 km)");
+    r.addBool("atmosphere.fp16", &a.fp16, "store the LUTs in half floats (off: 32-bit floats)");
+    r.addBool("atmosphere.alwaysUpdate", &a.alwaysUpdate, "recompute every LUT every frame (to measure their cost)");
     r.addBool("render.frustumCulling", &s.frustumCulling, "skip draws outside the camera's view (same image)");
     r.addFloat("sky.sunDiscSize", &s.sky.sunDiscDegrees, 0.05f, 10.0f, "angular radius of the sun disc in degrees");
     r.addFloat("sky.sunDiscScale", &s.sky.sunDiscScale, 0.0f, 1000.0f, "sun disc brightness");

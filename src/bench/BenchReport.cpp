@@ -14,7 +14,7 @@
 namespace penumbra {
 namespace {
 
-const char* kPasses[kBenchPasses] = {"shadow", "scene", "post", "overlay", "prepass", "lightcull", "lighting"};
+const char* kPasses[kBenchPasses] = {"shadow", "scene", "post", "overlay", "prepass", "lightcull", "lighting", "sky"};
 
 std::string csvField(const std::string& s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;

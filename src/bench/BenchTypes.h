@@ -8,7 +8,7 @@
 namespace penumbra {
 
 // Timed passes, in PassId order (shadow, scene, post, overlay, prepass, lightcull, lighting).
-inline constexpr size_t kBenchPasses = 7;
+inline constexpr size_t kBenchPasses = 8;
 
 // One point of a sweep: the settings it ran with, its timings and its error metrics.
 struct BenchRow {

@@ -7,6 +7,8 @@ std::unique_ptr<Experiment> makeGerstnerExperiment();
 std::unique_ptr<Experiment> makeShadowBiasExperiment();
 std::unique_ptr<Experiment> makeShadowExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
+std::unique_ptr<Experiment> makeBrdfExperiment();
+std::unique_ptr<Experiment> makeAtmosphereExperiment();
 std::unique_ptr<Experiment> makeLightsExperiment();
 std::unique_ptr<Experiment> makeRasterComputeExperiment();
 std::unique_ptr<Experiment> makeQualityExperiment();
@@ -20,6 +22,8 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeShadowBiasExperiment());
     out.push_back(makeGerstnerExperiment());
     out.push_back(makeTonemapExperiment());
+    out.push_back(makeBrdfExperiment());
+    out.push_back(makeAtmosphereExperiment());
     out.push_back(makeLightsExperiment());
     out.push_back(makeRasterComputeExperiment());
     out.push_back(makeQualityExperiment());

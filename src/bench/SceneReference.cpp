@@ -3,6 +3,7 @@
 
 #include "penumbra/hierarchy/Components.h"
 #include "scene/PrimitiveMesh.h"
+#include "render/AtmosphereModel.h"
 #include "scene/SceneComponents.h"
 
 namespace penumbra {
@@ -16,6 +17,14 @@ ReferenceMaterial referenceMaterial(const MaterialDescription& m, const RenderSe
             .model = pbr ? MaterialModel::MetallicRoughness : MaterialModel::BlinnPhong,
             .metallic = m.metallic,
             .roughness = m.roughness};
+}
+
+glm::vec3 sunColorAtGround(const SceneView& view, const RenderSettings& settings) {
+    if (settings.sky.model != int(SkyModel::Physical)) return view.sunColor;
+    const gpu::AtmosphereUniforms u = makeAtmosphereUniforms(settings.atmosphere, view.cameraPosition,
+                                                             view.sunColor * view.sunLightIntensity,
+                                                             settings.sun.angularDiameterDeg);
+    return view.sunColor * sunTransmittance(u, view.sunDirection);
 }
 
 ReferenceMaterial referenceMaterial(const MaterialDesc& m, const RenderSettings& settings) {
@@ -53,7 +62,8 @@ Result<ReferenceScene> referenceSceneOf(HierarchyContext& scene, const SceneView
                               .castShadows = render.castShadows});
     });
     if (!failed) return failed.error();
-    out.sun = {.toSun = glm::normalize(view.sunDirection), .color = view.sunColor, .intensity = view.sunIntensity};
+    out.sun = {.toSun = glm::normalize(view.sunDirection), .color = sunColorAtGround(view, settings),
+               .intensity = view.sunIntensity};
     out.ambient = settings.sun.ambientColor * settings.sun.ambientIntensity;
     out.energyCompensation = settings.material.energyCompensation;
     for (const LocalLight& l : view.lights) {

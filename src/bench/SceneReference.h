@@ -15,6 +15,10 @@ namespace penumbra {
 // with its scene-file material, the view's sun, point and spot lights, camera and the ambient
 // light of `settings`. An error names the first entity the reference cannot stand for (a mesh
 // not made from a primitive, a textured, blended or masked material).
+// The sun's colour where the scene is: through the atmosphere's transmittance under the physical
+// sky (as RenderContext lights it), unfiltered under the gradient.
+glm::vec3 sunColorAtGround(const SceneView& view, const RenderSettings& settings);
+
 // A material as the reference shades it under settings.material.model.
 ReferenceMaterial referenceMaterial(const MaterialDescription& m, const RenderSettings& settings);
 ReferenceMaterial referenceMaterial(const MaterialDesc& m, const RenderSettings& settings);

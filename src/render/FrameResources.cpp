@@ -33,6 +33,14 @@ const std::vector<BindingDesc> kFrameBindings{
     {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},       // light grid (written)
     {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kShading},       // light counters
     {9, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kShading}, // light grid (read)
+    // The atmosphere (sky_luts.glsl): its uniforms, then the transmittance, multiple-scattering,
+    // sky-view and aerial-perspective LUTs.
+    {10, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAll},
+    {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
+    {12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
+    {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
+    {14, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
+    {15, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the sky's irradiance on the ground (1x1)
 };
 // Set 1 of the light compute passes: scene depth, the G-buffer targets, the HDR target.
 // (deferred.frag reads the first three too).
@@ -72,6 +80,9 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
         f.water = resources.createBuffer(sizeof(gpu::WaterUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                          MemoryUsage::Upload, n + ".water");
         writeUniformBuffer(device, f.set, 3, f.water.buffer, sizeof(gpu::WaterUniforms));
+        f.atmosphere = resources.createBuffer(sizeof(gpu::AtmosphereUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                              MemoryUsage::Upload, n + ".atmosphere");
+        writeUniformBuffer(device, f.set, 10, f.atmosphere.buffer, sizeof(gpu::AtmosphereUniforms));
         writeStorageBuffer(device, f.set, 4, mCapture.buffer, kCaptureBytes);
         writeImage(device, f.set, 2, mDfgLut.view, mDfgSampler);
     }
@@ -82,6 +93,7 @@ FrameResources::~FrameResources() {
     for (PerFrame& f : mFrames) {
         mResources.destroyNow(f.uniforms);
         mResources.destroyNow(f.water);
+        mResources.destroyNow(f.atmosphere);
     }
     mResources.destroyNow(mCapture);
     mResources.destroyNow(mDfgLut);
@@ -121,6 +133,11 @@ void FrameResources::setShadowMap(VkImageView view, VkSampler compareSampler, Vk
         writeImage(mDevice, f.set, 1, view, compareSampler, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
         writeImage(mDevice, f.set, 5, view, rawSampler, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
     }
+}
+
+void FrameResources::setAtmosphereLuts(const std::array<VkImageView, 5>& views, VkSampler sampler) {
+    for (PerFrame& f : mFrames)
+        for (uint32_t i = 0; i < 5; ++i) writeImage(mDevice, f.set, 11 + i, views[i], sampler, VK_IMAGE_LAYOUT_GENERAL);
 }
 
 const std::vector<BindingDesc>& FrameResources::computeBindings() { return kComputeBindings; }

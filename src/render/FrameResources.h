@@ -34,11 +34,15 @@ public:
     VkDescriptorSet frameSet(uint32_t frame) const { return mFrames[frame].set; }
     void* uniforms(uint32_t frame) const { return mFrames[frame].uniforms.mapped(); }
     void* waterUniforms(uint32_t frame) const { return mFrames[frame].water.mapped(); }
+    void* atmosphereUniforms(uint32_t frame) const { return mFrames[frame].atmosphere.mapped(); }
     // What capture shaders (water_capture.vert) wrote; read only after the frame completed.
     std::vector<glm::vec4> capturedPositions(size_t count) const;
     // Points bindings 1 (comparison sampler) and 5 (raw depth, for the debug view) of every frame
     // set at the shadow map. Only while no frame is in flight.
     void setShadowMap(VkImageView view, VkSampler compareSampler, VkSampler rawSampler);
+    // Points bindings 11..15 at the atmosphere's LUTs (in GENERAL layout). Only while no frame is
+    // in flight.
+    void setAtmosphereLuts(const std::array<VkImageView, 5>& views, VkSampler sampler);
 
 private:
     void createDfgLut();
@@ -46,6 +50,7 @@ private:
     struct PerFrame {
         GpuBuffer uniforms;
         GpuBuffer water;
+        GpuBuffer atmosphere;
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     VulkanDevice& mDevice;

@@ -11,6 +11,8 @@
 #include "render/FrameUniformsBuilder.h"
 #include "render/LightPlan.h"
 #include "render/SceneTargets.h"
+#include "render/AtmosphereModel.h"
+#include "render/passes/AtmospherePass.h"
 #include "render/passes/DeferredLightingPass.h"
 #include "render/passes/GeometryPass.h"
 #include "render/passes/LightCullPass.h"
@@ -44,6 +46,7 @@ const char* passName(PassId pass) {
     case PassId::Prepass: return "prepass";
     case PassId::LightCull: return "lightcull";
     case PassId::Lighting: return "lighting";
+    case PassId::Sky: return "sky";
     case PassId::Count: break;
     }
     return "?";
@@ -97,7 +100,9 @@ Status RenderContext::init() {
         shaderDir(), mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
     // Compile every built-in shader up front: a broken shader tree is a start-up error, not an abort.
     for (const char* name : {"scene.vert", "scene.frag", "gbuffer.frag", "shadow.vert", "fullscreen.vert", "sky.vert",
-                             "sky.frag", "post.frag", "light_tiles.comp", "light_clusters.comp", "deferred.comp", "deferred.frag"})
+                             "sky.frag", "post.frag", "light_tiles.comp", "light_clusters.comp", "deferred.comp", "deferred.frag",
+                             "atmosphere_transmittance.comp", "atmosphere_multiscatter.comp", "atmosphere_skyview.comp",
+                             "atmosphere_aerial.comp", "atmosphere_irradiance.comp"})
         if (auto s = mShaders->get(name); !s) return s.error();
     mPipelines = std::make_unique<PipelineCache>(*mDevice, *mShaders, *mFrames);
     mFrameResources = std::make_unique<FrameResources>(*mDevice, *mResources);
@@ -112,6 +117,7 @@ Status RenderContext::init() {
     mLightCull = std::make_unique<LightCullPass>(*mPipelines, *mFrameResources);
     mDeferred = std::make_unique<DeferredLightingPass>(*mPipelines, *mFrameResources);
     mLightBuffers = std::make_unique<LightBuffers>(*mDevice, *mResources, *mFrameResources);
+    mAtmosphere = std::make_unique<AtmospherePass>(*mDevice, *mResources, *mPipelines, *mFrameResources);
     mLightingProfile = profileForDevice(mConfig.lightingProfiles, mDevice->info().name);
     mLog.info("render", "light pipeline profile for " + mDevice->info().name + ": '" + mLightingProfile.device +
                             "' from " + mLightingProfile.source);
@@ -139,6 +145,7 @@ RenderContext::~RenderContext() {
     mOverlay.reset();
     mFloorProbe.reset();
     mPostPass.reset();
+    mAtmosphere.reset();
     mLightBuffers.reset();
     mDeferred.reset();
     mLightCull.reset();
@@ -310,6 +317,16 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     gpu::FrameUniforms uniforms =
         makeFrameUniforms(drawn, settings, drawnLight, shadowRes, shadowsOn, extent, plan, mCellCapacity);
     uniforms.worldOrigin = glm::vec4(view.cameraPosition, 0.0f);
+    // The physical sky: the sun reaches the ground through the atmosphere's transmittance.
+    const bool physicalSky = settings.sky.model == int(SkyModel::Physical);
+    const gpu::AtmosphereUniforms atmosphere = makeAtmosphereUniforms(
+        settings.atmosphere, view.cameraPosition, view.sunColor * view.sunLightIntensity, settings.sun.angularDiameterDeg);
+    if (physicalSky) uniforms.sunColor *= glm::vec4(sunTransmittance(atmosphere, view.sunDirection), 1.0f);
+    std::memcpy(mFrameResources->atmosphereUniforms(frame->index), &atmosphere, sizeof(atmosphere));
+    if (physicalSky && mAtmosphere->needsRecreate(settings.atmosphere)) {
+        mFrames->waitIdle(); // every frame set points at the LUTs
+        mAtmosphere->recreate(settings.atmosphere);
+    }
     std::memcpy(mFrameResources->uniforms(frame->index), &uniforms, sizeof(uniforms));
     const gpu::WaterUniforms water = makeWaterUniforms(settings.water);
     std::memcpy(mFrameResources->waterUniforms(frame->index), &water, sizeof(water));
@@ -324,6 +341,11 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mFrames->beginPass(*frame, uint32_t(PassId::Shadow));
         mShadowPass->record(cmd, drawn, *mManager, frameSet, mDrawCalls);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
+    }
+    if (physicalSky) {
+        mFrames->beginPass(*frame, uint32_t(PassId::Sky));
+        mAtmosphere->record(cmd, frameSet, settings.atmosphere, atmosphere, uniforms.invViewProj, view.sunDirection);
+        mFrames->endPass(*frame, uint32_t(PassId::Sky));
     }
     // The shadow map above drew every caster; the camera's passes draw what it can see.
     cullToFrustum(drawn, settings.frustumCulling);
@@ -407,7 +429,12 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
                         .countLights = countLights ? 1u : 0u,
                         .sunLit = view.sunIntensity > 0.0f ? 1u : 0u,
                         .materialModel = uint32_t(std::clamp(settings.material.model, 0, 1)),
-                        .energyCompensation = settings.material.energyCompensation ? 1u : 0u};
+                        .energyCompensation = settings.material.energyCompensation ? 1u : 0u,
+                        .physicalSky = settings.sky.model == int(SkyModel::Physical) ? 1u : 0u};
+    base.aerialPerspective = base.physicalSky && aerialPerspectiveNeeded(settings.atmosphere, glm::vec3(0.0f),
+                                                                           view.boundsMin, view.boundsMax)
+                                 ? 1u
+                                 : 0u;
     ScenePassInput input;
     input.opaque = base;
     input.opaque.lightMode = plan.opaqueMode;

@@ -20,10 +20,12 @@ bool close(glm::vec3 gpu, glm::vec3 cpu, float absTol, float relTol) {
 
 float luminance(const uint8_t* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
 
-// These expectations are the seed's Blinn-Phong (PbrTests.cpp checks the default model).
+// These expectations are the seed's Blinn-Phong under the seed's painted sky, whose sun reaches
+// the ground unfiltered (PbrTests.cpp and AtmosphereTests.cpp check the defaults).
 RenderSettings isolatedSettings() {
     RenderSettings s;
     s.material.model = int(ShadingModel::BlinnPhong);
+    s.sky.model = int(SkyModel::Gradient);
     s.sky.enabled = false;
     s.sun.ambientColor = {0.4f, 0.5f, 0.6f};
     s.sun.ambientIntensity = 0.25f;
@@ -150,17 +152,6 @@ struct SunSpot {
     uint32_t x, y;
 };
 
-SunSpot brightest(const Image8& img) {
-    SunSpot best{0, 0};
-    float bestL = -1;
-    for (uint32_t y = 0; y < img.height; ++y)
-        for (uint32_t x = 0; x < img.width; ++x)
-            if (float l = luminance(img.pixel(x, y)); l > bestL) {
-                bestL = l;
-                best = {x, y};
-            }
-    return best;
-}
 
 glm::vec2 projectDirection(const SceneView& view, glm::vec3 dir, uint32_t w, uint32_t h) {
     const glm::vec4 clip = view.proj * view.view * glm::vec4(view.cameraPosition + dir * 100.0f, 1.0f);
@@ -168,33 +159,50 @@ glm::vec2 projectDirection(const SceneView& view, glm::vec3 dir, uint32_t w, uin
     return {(ndc.x * 0.5f + 0.5f) * float(w), (ndc.y * 0.5f + 0.5f) * float(h)};
 }
 
+// Both skies: the seed's gradient and the physical one (with a 2-degree disc, so that it covers
+// pixel centres at this size). Read in linear HDR, where the disc is the brightest thing.
 TEST_F(SceneExpectations, SkyIsBrightestTowardTheSunAndTheDiscFollowsIt) {
     createRender(160, 120);
     const float elevation = glm::radians(20.0f);
     Entity cam = addCamera({0, 0, 0}, {0.0f, std::sin(elevation), std::cos(elevation)}, 60.0f);
     Entity sun = addSun({0, 1, 0}, glm::vec3(1.0f, 0.95f, 0.9f), 1.6f);
-    RenderSettings settings;
-    for (float azimuthDeg : {0.0f, 12.0f}) {
-        const float az = glm::radians(azimuthDeg);
-        const glm::vec3 toSun{std::cos(elevation) * std::sin(az), std::sin(elevation), std::cos(elevation) * std::cos(az)};
-        Transform* t = mScene.get<Transform>(sun);
-        t->rotation = glm::quatLookAt(-toSun, glm::vec3(0, 1, 0));
-        const SceneView view = renderOnce(cam, settings, {.display = true});
-        const Image8& img = mRender->capturedDisplay();
-        const glm::vec2 expected = projectDirection(view, toSun, mWidth, mHeight);
-        const SunSpot spot = brightest(img);
-        EXPECT_NEAR(float(spot.x) + 0.5f, expected.x, 3.0f) << "azimuth " << azimuthDeg;
-        EXPECT_NEAR(float(spot.y) + 0.5f, expected.y, 3.0f) << "azimuth " << azimuthDeg;
-        // Along the row through the sun, brightness never increases moving away from it.
-        const uint32_t row = spot.y;
-        float previous = luminance(img.pixel(spot.x, row));
-        for (uint32_t x = spot.x + 1; x < mWidth; ++x) {
-            const float l = luminance(img.pixel(x, row));
-            EXPECT_LE(l, previous + 1.0f) << "x " << x << " azimuth " << azimuthDeg;
-            previous = l;
+    auto hdrLuminance = [](const glm::vec4& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; };
+    for (SkyModel model : {SkyModel::Gradient, SkyModel::Physical}) {
+        RenderSettings settings;
+        settings.sky.model = int(model);
+        settings.sun.angularDiameterDeg = 2.0f;
+        for (float azimuthDeg : {0.0f, 12.0f}) {
+            SCOPED_TRACE(std::string(model == SkyModel::Physical ? "physical" : "gradient") + " azimuth " +
+                         std::to_string(azimuthDeg));
+            const float az = glm::radians(azimuthDeg);
+            const glm::vec3 toSun{std::cos(elevation) * std::sin(az), std::sin(elevation),
+                                  std::cos(elevation) * std::cos(az)};
+            Transform* t = mScene.get<Transform>(sun);
+            t->rotation = glm::quatLookAt(-toSun, glm::vec3(0, 1, 0));
+            const SceneView view = renderOnce(cam, settings, {.hdr = true});
+            const ImageF& img = mRender->capturedHdr();
+            const glm::vec2 expected = projectDirection(view, toSun, mWidth, mHeight);
+            SunSpot spot{0, 0};
+            float best = -1.0f;
+            for (uint32_t y = 0; y < img.height; ++y)
+                for (uint32_t x = 0; x < img.width; ++x)
+                    if (const float l = hdrLuminance(img.at(x, y)); l > best) {
+                        best = l;
+                        spot = {x, y};
+                    }
+            EXPECT_NEAR(float(spot.x) + 0.5f, expected.x, 3.0f);
+            EXPECT_NEAR(float(spot.y) + 0.5f, expected.y, 3.0f);
+            // Along the row through the sun, brightness never increases moving away from it.
+            const uint32_t row = spot.y;
+            float previous = hdrLuminance(img.at(spot.x, row));
+            for (uint32_t x = spot.x + 1; x < mWidth; ++x) {
+                const float l = hdrLuminance(img.at(x, row));
+                EXPECT_LE(l, previous * 1.002f + 1e-5f) << "x " << x;
+                previous = l;
+            }
+            // Sky toward the sun is brighter than the opposite side of the frame.
+            EXPECT_GT(hdrLuminance(img.at(spot.x, spot.y)), hdrLuminance(img.at(mWidth - 1 - spot.x / 2, mHeight / 2)));
         }
-        // Sky toward the sun is brighter than the opposite side of the frame.
-        EXPECT_GT(luminance(img.pixel(spot.x, spot.y)), luminance(img.pixel(mWidth - 1 - spot.x / 2, mHeight / 2)));
     }
 }
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Every built-in demo scene renders headless with validation on and gives a non-trivial picture.
+// Every built-in demo scene renders headless with validation on and gives a non-trivial picture,
+// with its own settings and animation as the application shows it.
 #include "app/CameraController.h"
 #include "app/DemoScenes.h"
+#include "app/SettingsBinding.h"
+#include "penumbra/core/ParameterRegistry.h"
 #include "support/HeadlessFixture.h"
 
 #include <set>
@@ -16,8 +19,16 @@ TEST_F(DemoScenes, EachRendersANonTrivialPicture) {
     RenderSettings defaults;
     for (const DemoSceneInfo& info : demoScenes()) {
         RenderSettings settings = defaults;
+        CameraSettings cameraSettings;
+        ParameterRegistry registry;
+        bindSettings(registry, settings, cameraSettings);
         auto loaded = buildDemoScene(info.name, mScene, *mRender, &settings.water);
         ASSERT_TRUE(loaded.ok()) << info.name << ": " << loaded.error().message;
+        for (const auto& [key, value] : loaded->settings) {
+            const Status set = registry.set(key, value);
+            EXPECT_TRUE(set.ok()) << info.name << ": " << key << ": " << (set.ok() ? "" : set.error().message);
+        }
+        if (loaded->update) loaded->update(mScene, settings, 1.5);
         CameraController camera;
         camera.setOrbit(loaded->focus, loaded->distance, loaded->yawDeg, loaded->pitchDeg);
         camera.apply(*mScene.get<Transform>(loaded->camera));

@@ -29,6 +29,8 @@ protected:
         if (!loaded.ok()) return {};
         RenderSettings settings;
         settings.material.model = int(model);
+        // The seed's look is its painted sky too; the default model renders the physical one.
+        if (model == ShadingModel::BlinnPhong) settings.sky.model = int(SkyModel::Gradient);
         CameraController camera;
         camera.setOrbit(loaded->focus, loaded->distance, loaded->yawDeg, loaded->pitchDeg);
         camera.apply(*mScene.get<Transform>(loaded->camera));

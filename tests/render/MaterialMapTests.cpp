@@ -33,6 +33,7 @@ protected:
         // The expectations below are Lambert and Blinn-Phong terms; the metal-roughness test also
         // runs the default model.
         mSettings.material.model = int(ShadingModel::BlinnPhong);
+        mSettings.sky.model = int(SkyModel::Gradient); // the sun unfiltered by an atmosphere
         mSettings.sun.ambientIntensity = 0.0f;
         mSettings.sun.intensity = 1.0f;
         mSettings.sun.color = glm::vec3(1.0f);

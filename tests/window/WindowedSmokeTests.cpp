@@ -203,7 +203,11 @@ TEST_F(WindowedTest, RendersResizesIconifiesAndCapturesWithoutValidationMessages
     ASSERT_EQ(shot.rgba.size(), size_t(256) * 200 * 4);
     EXPECT_TRUE(writePng(outputPath("windowed-smoke.png"), shot));
     EXPECT_GE(distinctColours(shot), 100u) << "see " << outputPath("windowed-smoke.png");
-    // The camera looks down on the ground plane: sky in the top rows, ground in the bottom ones.
+    // The camera looks down on the ground plane: in the top rows the painted sky beyond the plane
+    // (bluish even below the horizon; the physical sky shows the planet's ground there), the plane
+    // in the bottom ones.
+    mSettings.sky.model = int(SkyModel::Gradient);
+    ASSERT_TRUE(frame({.display = true}));
     const float sky = meanBlueExcess(shot, 0, shot.height / 10);
     const float ground = meanBlueExcess(shot, shot.height * 9 / 10, shot.height);
     EXPECT_GT(sky, ground + 10.0f) << "sky " << sky << ", ground " << ground << "; see "

@@ -36,6 +36,7 @@ class SceneTargets;
 class GeometryPass;
 class LightCullPass;
 class DeferredLightingPass;
+class AtmospherePass;
 class LightBuffers;
 struct Frame;
 struct LightPlan;
@@ -59,7 +60,8 @@ struct RenderConfig {
 
 // Prepass: the Forward+ depth pre-pass or the deferred G-buffer; LightCull: tile or cluster
 // light lists; Lighting: deferred lighting.
-enum class PassId : uint32_t { Shadow = 0, Scene, Post, Overlay, Prepass, LightCull, Lighting, Count };
+// Sky: the atmosphere's LUTs (only in frames that recompute one).
+enum class PassId : uint32_t { Shadow = 0, Scene, Post, Overlay, Prepass, LightCull, Lighting, Sky, Count };
 const char* passName(PassId pass);
 
 struct RenderStats {
@@ -188,6 +190,7 @@ private:
     std::unique_ptr<GeometryPass> mGeometryPass;
     std::unique_ptr<LightCullPass> mLightCull;
     std::unique_ptr<DeferredLightingPass> mDeferred;
+    std::unique_ptr<AtmospherePass> mAtmosphere;
     std::unique_ptr<LightBuffers> mLightBuffers;
     LightingProfile mLightingProfile;
     std::unique_ptr<PostPass> mPostPass;

@@ -60,8 +60,41 @@ struct PostSettings {
     float value = 1.0f;
 };
 
+enum class SkyModel : int { Physical = 0, Gradient = 1 };
+
+// Hillaire 2020's atmosphere; defaults from the paper (Earth). Coefficients per megametre
+// (1e-6 / m), lengths in km.
+struct AtmosphereSettings {
+    float planetRadiusKm = 6360.0f;
+    float heightKm = 100.0f; // of the atmosphere above the ground
+    glm::vec3 rayleighScattering{5.802f, 13.558f, 33.1f};
+    float rayleighScaleHeightKm = 8.0f;
+    float mieScattering = 3.996f;
+    float mieAbsorption = 0.444f;
+    float mieScaleHeightKm = 1.2f;
+    float mieAnisotropy = 0.8f;
+    glm::vec3 ozoneAbsorption{0.650f, 1.881f, 0.085f};
+    float ozonePeakKm = 25.0f;
+    float ozoneHalfWidthKm = 15.0f;
+    glm::vec3 groundAlbedo{0.3f};
+    float metresPerUnit = 1.0f; // world units in metres (world y = 0 is the ground)
+    // LUT sizes (the paper's) and ray-march steps.
+    int transmittanceWidth = 256, transmittanceHeight = 64;
+    int multiScatteringSize = 32;
+    int skyViewWidth = 192, skyViewHeight = 108;
+    int aerialSize = 32, aerialSlices = 32;
+    float aerialRangeKm = 32.0f;
+    int transmittanceSteps = 40;
+    int skyViewSteps = 30;
+    // 0 auto: on when the scene reaches farther than 1 km from the camera; 1 on; 2 off.
+    int aerialPerspective = 0;
+    bool fp16 = true; // LUT precision (false: RGBA32F)
+    bool alwaysUpdate = false; // recompute every LUT every frame (benchmarks: their full cost)
+};
+
 struct SkySettings {
     bool enabled = true;
+    int model = static_cast<int>(SkyModel::Physical);
     float sunDiscDegrees = 0.8f; // angular radius of the disc (the real sun is 0.27)
     float sunDiscScale = 20.0f;  // disc radiance relative to the sun's colour * intensity
     float glowStrength = 2.0f;
@@ -88,6 +121,7 @@ struct RenderSettings {
     ShadowSettings shadow;
     PostSettings post;
     SkySettings sky;
+    AtmosphereSettings atmosphere;
     WaterSettings water;
     LightingSettings lighting;
     LightsSceneSettings lights;

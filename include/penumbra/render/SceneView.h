@@ -44,6 +44,7 @@ struct SceneView {
     glm::vec3 sunDirection{0.0f, 1.0f, 0.0f}; // toward the sun
     glm::vec3 sunColor{1.0f};
     float sunIntensity = 1.0f; // direct light, already faded by sunAboveHorizon
+    float sunLightIntensity = 1.0f; // the sun light's own intensity, before the fade (what lights the sky)
     float nearPlane = 0.05f; // of proj
     float farPlane = 500.0f;
     std::vector<DrawItem> draws;

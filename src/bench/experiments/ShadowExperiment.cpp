@@ -183,7 +183,8 @@ private:
     Status updateReference(BenchContext& c, const SceneView& view) {
         const SunSettings& sun = c.settings().sun;
         const ReferenceKey key{.view = view.view, .proj = view.proj, .toSun = glm::normalize(view.sunDirection),
-                               .sunColor = view.sunColor, .ambient = sun.ambientColor * sun.ambientIntensity,
+                               .sunColor = sunColorAtGround(view, c.settings()),
+                               .ambient = sun.ambientColor * sun.ambientIntensity,
                                .sunIntensity = view.sunIntensity, .sunDiameterDeg = sun.angularDiameterDeg,
                                .width = c.width(), .height = c.height()};
         if (mReference && key == mReferenceKey) return {};

@@ -31,6 +31,9 @@ ScenePass::ScenePass(PipelineCache& pipelines, FrameResources& frame) : mPipelin
     sky.specialization = {0u, 1u, 1u, 0u, 0u, 0u, 0u}; // constant 6 (kSunLit) off, the others their defaults
     sky.name = "pipeline.sky.sunBelowHorizon";
     mSkyPipeline[2] = pipelines.acquireBuiltIn(sky);
+    sky.specialization = {0u, 1u, 1u, 0u, 0u, 0u, 1u, 0u, 1u, 1u}; // constant 9 (kPhysicalSky) on
+    sky.name = "pipeline.sky.physical";
+    mSkyPipeline[3] = pipelines.acquireBuiltIn(sky);
 }
 
 void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings,
@@ -93,7 +96,8 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
     }
     if (settings.sky.enabled) {
         const bool shadowMapView = settings.debugView == int(DebugView::ShadowMap);
-        const uint32_t variant = shadowMapView ? 1 : view.sunIntensity > 0.0f ? 0 : 2;
+        const bool physical = settings.sky.model == int(SkyModel::Physical);
+        const uint32_t variant = shadowMapView ? 1 : physical ? 3 : view.sunIntensity > 0.0f ? 0 : 2;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mSkyPipeline[variant]));
         drawer.invalidate();
         vkCmdDraw(cmd, 3, 1, 0, 0);

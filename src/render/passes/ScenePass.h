@@ -32,7 +32,8 @@ public:
 private:
     PipelineCache& mPipelines;
     FrameResources& mFrame;
-    uint32_t mSkyPipeline[3] = {}; // [1]: the shadow-map debug view, [2]: a sun that adds no light
+    // [1]: the shadow-map debug view, [2]: a sun that adds no light, [3]: the physical sky (LUTs)
+    uint32_t mSkyPipeline[4] = {};
 };
 
 } // namespace penumbra

@@ -3,6 +3,7 @@
 
 #include "render/vulkan/VulkanDevice.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace penumbra {
@@ -82,9 +83,9 @@ GpuImage GpuResources::createImage(const ImageDesc& desc, const std::string& nam
     out.aspect = isDepthFormat(desc.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
     VkImageCreateInfo ci{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
                          .flags = desc.cube ? VkImageCreateFlags(VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) : VkImageCreateFlags(0),
-                         .imageType = VK_IMAGE_TYPE_2D,
+                         .imageType = desc.depth > 1 ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D,
                          .format = desc.format,
-                         .extent = {desc.extent.width, desc.extent.height, 1},
+                         .extent = {desc.extent.width, desc.extent.height, std::max(desc.depth, 1u)},
                          .mipLevels = desc.mipLevels,
                          .arrayLayers = out.layers(),
                          .samples = VK_SAMPLE_COUNT_1_BIT,
@@ -99,7 +100,9 @@ GpuImage GpuResources::createImage(const ImageDesc& desc, const std::string& nam
     VK_CHECK(vkBindImageMemory(mDevice.device(), out.image, out.alloc.memory, out.alloc.offset));
     VkImageViewCreateInfo vi{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                              .image = out.image,
-                             .viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D,
+                             .viewType = desc.cube       ? VK_IMAGE_VIEW_TYPE_CUBE
+                                         : desc.depth > 1 ? VK_IMAGE_VIEW_TYPE_3D
+                                                          : VK_IMAGE_VIEW_TYPE_2D,
                              .format = desc.format,
                              .subresourceRange = {out.aspect, 0, desc.mipLevels, 0, out.layers()}};
     VK_CHECK(vkCreateImageView(mDevice.device(), &vi, nullptr, &out.view));

@@ -24,6 +24,7 @@ struct ImageDesc {
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     uint32_t mipLevels = 1;
     bool cube = false; // six layers, cube view
+    uint32_t depth = 1; // > 1: a 3D image and view
 };
 
 struct GpuImage {
