@@ -24,6 +24,10 @@ using mat4 = glm::mat4;
 #define PENUMBRA_DEBUG_SHADOW_MAP 6
 #define PENUMBRA_DEBUG_LIGHT_COUNT 7
 
+// Shadow filters (shadow.filter, specialization constant 1): 0..3 = box PCF of radius 0..3 texels.
+#define PENUMBRA_SHADOW_POISSON 4
+#define PENUMBRA_SHADOW_PCSS 5
+
 // How scene fragments find the point and spot lights (specialization constant 4).
 // A material's maps, compiled into its pipelines (specialization constant 3 of the scene shaders).
 #define PENUMBRA_MAP_ALBEDO 1
@@ -66,7 +70,7 @@ struct FrameUniforms {
     vec4 sunDirection;    // xyz unit vector toward the sun, w = sun intensity
     vec4 sunColor;        // rgb linear colour, w unused
     vec4 ambientColor;    // rgb ambient radiance (already scaled by its intensity), w unused
-    vec4 shadowParams;    // x = enabled, y = PCF radius (both also compiled in as constants), z = 1/resolution, w = normal offset (world)
+    vec4 shadowParams;    // x = enabled, y = filter (shadow.filter; both also compiled in as constants), z = 1/resolution, w = normal offset (world)
     vec4 shadowBias;      // x = constant bias, y = slope-scaled bias (both light-space depth), z = max slope factor
     vec4 skyParams;       // x = cos(sun disc angular radius), y = disc radiance scale, z = glow strength, w = glow exponent
     vec4 skyHorizon;      // rgb horizon colour scale times the dusk darkening, w = dusk band strength (0 when the sun is high)
@@ -85,6 +89,11 @@ struct FrameUniforms {
     vec4 pixelRay;
     vec4 pixelRayDx;
     vec4 pixelRayDy;
+    // PCSS (shadow.filter = pcss): xy = the penumbra's radius in shadow-map uv (x and y) per unit
+    // of light-space depth between a caster and its receiver, tan(angularDiameter / 2) times the
+    // map's depth range over its width and height in world units; z/w = the least and largest
+    // filter radius in texels.
+    vec4 shadowSoft;
 };
 
 // A point or spot light in world space, with what its shading needs precomputed (LightBuffers).
@@ -125,7 +134,7 @@ struct PostPush {
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
-static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 9 * 16);
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 10 * 16);
 static_assert(sizeof(penumbra::gpu::GpuLight) == 64);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 128); // the smallest maxPushConstantsSize Vulkan allows
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);

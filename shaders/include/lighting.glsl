@@ -7,8 +7,14 @@
 // Scene-pass options compiled in per pipeline variant (SceneConstants in ResourceManager.h).
 layout(constant_id = 1) const int kPcfRadius = 1;
 layout(constant_id = 2) const bool kShadows = true;
+// PCSS sample counts (SceneConstants::pcss*): compiled in so the loops unroll.
+layout(constant_id = 9) const int kPcssBlockerSamples = 8;
+layout(constant_id = 10) const int kPcssFilterSamples = 16;
 
-#define PENUMBRA_SHADOW_POISSON 4
+// Interleaved gradient noise (Jimenez 2014) of a shadow-map texel, in [0, 1).
+float shadowTexelNoise(vec2 texel) {
+    return fract(52.9829189 * fract(dot(texel, vec2(0.06711056, 0.00583715))));
+}
 
 // 16-tap Poisson disk over a radius of 2 texels, rotated per shadow-map texel by interleaved
 // gradient noise (Jimenez 2014): noise instead of the box filter's banding. The rotation is
@@ -22,16 +28,78 @@ float poissonShadow(vec2 uv, float depth) {
         vec2(-0.24188840, 0.99706507), vec2(-0.81409955, 0.91437590), vec2(0.19984126, 0.78641367),
         vec2(0.14383161, -0.14100790));
     float res = 1.0 / frame.shadowParams.z;
-    vec2 texel = floor(uv * res);
-    float angle = 6.2831853 * fract(52.9829189 * fract(dot(texel, vec2(0.06711056, 0.00583715))));
+    float angle = 6.2831853 * shadowTexelNoise(floor(uv * res));
     mat2 rot = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
     float sum = 0.0;
     for (int i = 0; i < 16; ++i) sum += texture(shadowMap, vec3(uv + rot * disk[i] * (2.0 / res), depth));
     return sum / 16.0;
 }
 
+// Point i of n of a golden-angle (Vogel) spiral over the unit disc, turned by `turn` radians: even
+// coverage for any n, and Jimenez's remedy for the instability of Poisson sets under motion.
+vec2 vogelDisk(int i, int n, float turn) {
+    float a = float(i) * 2.39996323 + turn;
+    return sqrt((float(i) + 0.5) / float(n)) * vec2(cos(a), sin(a));
+}
+
+// Bilinearly weighted comparison of the 2x2 texels around uv (a gather): a smooth step where a
+// nearest-texel test steps at texel edges.
+float bilinearShadow(vec2 uv, float depth, float res) {
+    vec4 g = textureGather(shadowMap, uv, depth); // (x0,y1), (x1,y1), (x1,y0), (x0,y0)
+    vec2 f = fract(uv * res - 0.5);
+    return mix(mix(g.w, g.z, f.x), mix(g.x, g.y, f.x), f.y);
+}
+
+// Light-space depth change per unit of shadow-map uv across the receiver's plane (normal n):
+// receiver-plane depth bias (Isidoro 2006) from the normal rather than from screen derivatives,
+// which deferred shading and its compute pass do not have. Without it a kernel many texels wide
+// finds the receiver itself, tilted toward the sun, among the blockers.
+vec2 receiverDepthSlope(vec3 n) {
+    mat4 m = frame.lightViewProj;
+    // Rows of the projection's linear part: the light's orthonormal axes, each times its scale.
+    vec3 rx = vec3(m[0][0], m[1][0], m[2][0]), ry = vec3(m[0][1], m[1][1], m[2][1]),
+         rz = vec3(m[0][2], m[1][2], m[2][2]);
+    vec3 s = vec3(length(rx), length(ry), length(rz));
+    vec3 nl = vec3(dot(rx, n), dot(ry, n), dot(rz, n)) / s;
+    // At most the slope shadowCoord() biases for (frame.shadowBias.z).
+    float nz = abs(nl.z) < 0.1 ? (nl.z < 0.0 ? -0.1 : 0.1) : nl.z;
+    return -2.0 * s.z * nl.xy / (s.xy * nz); // 2: uv spans half of NDC
+}
+
+// Percentage-closer soft shadows (Fernando 2005) for the orthographic sun. A caster a light-space
+// depth dz above the receiver blurs its edge over a disc of radius dz * frame.shadowSoft.xy (uv),
+// the sun's disc seen from the receiver; a disc kernel of that radius over a straight edge gives
+// the same visible fraction as the sun's disc does. 1) Blocker search: mean depth of the texels
+// nearer to the sun than the receiver's plane within the radius the nearest possible caster (the
+// map's near plane) would blur over. 2) That radius for the mean blocker, clamped to
+// frame.shadowSoft.zw texels, filtered with rotated bilinear comparison taps.
+float pcssShadow(vec2 uv, float depth, vec3 n) {
+    float res = 1.0 / frame.shadowParams.z;
+    float turn = 6.2831853 * shadowTexelNoise(floor(uv * res));
+    vec2 slope = receiverDepthSlope(n);
+    float minR = frame.shadowSoft.z / res, maxR = frame.shadowSoft.w / res;
+    vec2 search = clamp(frame.shadowSoft.xy * depth, vec2(minR), vec2(maxR));
+    float blockerSum = 0.0, blockers = 0.0;
+    for (int i = 0; i < kPcssBlockerSamples; ++i) {
+        vec2 o = vogelDisk(i, kPcssBlockerSamples, turn) * search;
+        vec4 d = textureGather(shadowMapDepth, uv + o, 0);
+        // The gather's texel centres lie within half a texel of uv + o: the plane is taken there.
+        vec4 b = vec4(lessThan(d, vec4(depth + dot(slope, o))));
+        blockers += b.x + b.y + b.z + b.w;
+        blockerSum += dot(b, d);
+    }
+    if (blockers == 0.0) return 1.0;
+    vec2 radius = clamp(frame.shadowSoft.xy * max(depth - blockerSum / blockers, 0.0), vec2(minR), vec2(maxR));
+    float sum = 0.0;
+    for (int i = 0; i < kPcssFilterSamples; ++i) {
+        vec2 o = vogelDisk(i, kPcssFilterSamples, turn) * radius;
+        sum += bilinearShadow(uv + o, depth + dot(slope, o), res);
+    }
+    return sum / float(kPcssFilterSamples);
+}
+
 // Fraction of the sun reaching a surface point: 1 lit, 0 shadowed. Percentage-closer filtering
-// over a (2r+1)^2 texel footprint with hardware depth comparison. p: shadowCoord() of the point,
+// over a (2r+1)^2 texel footprint with hardware depth comparison, or Poisson / PCSS (kPcfRadius). p: shadowCoord() of the point,
 // n: its shading normal.
 float shadowFactorAt(vec3 p, vec3 n) {
     if (!kShadows) return 1.0;
@@ -44,6 +112,7 @@ float shadowFactorAt(vec3 p, vec3 n) {
     const int r = kPcfRadius;
     if (r == 0) return texture(shadowMap, vec3(uv, p.z));
     if (r == PENUMBRA_SHADOW_POISSON) return poissonShadow(uv, p.z);
+    if (r == PENUMBRA_SHADOW_PCSS) return pcssShadow(uv, p.z, n);
     // Box PCF over the (2r+1)^2 texels around the one containing uv, four comparisons per
     // textureGather: (r+1)^2 gathers instead of (2r+1)^2 samples (depth formats are not
     // linearly filterable on every device, lavapipe included, so bilinear PCF is not portable).

@@ -21,8 +21,16 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addBool("shadow.enabled", &s.shadow.enabled, "sun shadows");
     r.addBool("shadow.cache", &s.shadow.cacheStatic, "skip re-rendering the shadow map while nothing it shows changed");
     r.addInt("shadow.resolution", &s.shadow.resolution, 256, 8192, "shadow map size in texels");
-    r.addEnum("shadow.filter", &s.shadow.pcfRadius, {"hard", "pcf3x3", "pcf5x5", "pcf7x7", "poisson"},
-              "shadow filter (poisson: 16 rotated Poisson-disk taps over 2 texels)");
+    r.addEnum("shadow.filter", &s.shadow.pcfRadius, {"hard", "pcf3x3", "pcf5x5", "pcf7x7", "poisson", "pcss"},
+              "shadow filter (poisson: 16 rotated Poisson-disk taps over 2 texels; pcss: penumbrae as wide as the sun's "
+              "disc casts them from the nearest casters)");
+    r.addInt("shadow.pcssBlockerSamples", &s.shadow.pcssBlockerSamples, 1, 64,
+             "pcss blocker search: depth gathers of 4 texels each");
+    r.addInt("shadow.pcssFilterSamples", &s.shadow.pcssFilterSamples, 1, 64, "pcss filter: bilinear comparison taps");
+    r.addFloat("shadow.pcssMinRadius", &s.shadow.pcssMinRadius, 0.0f, 8.0f,
+               "pcss: least filter radius in texels (contact shadows)");
+    r.addFloat("shadow.pcssMaxRadius", &s.shadow.pcssMaxRadius, 1.0f, 64.0f,
+               "pcss: largest filter and blocker-search radius in texels (bounds the cost)");
     r.addFloat("shadow.constantBias", &s.shadow.constantBias, 0.0f, 20.0f, "constant depth bias in texels");
     r.addFloat("shadow.slopeBias", &s.shadow.slopeBias, 0.0f, 20.0f, "slope-scaled depth bias in texels");
     r.addFloat("shadow.normalOffset", &s.shadow.normalOffset, 0.0f, 20.0f, "normal offset in texels");

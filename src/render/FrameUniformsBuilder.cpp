@@ -38,9 +38,15 @@ gpu::FrameUniforms makeFrameUniforms(const SceneView& view, const RenderSettings
     u.ambientColor = glm::vec4(s.sun.ambientColor * s.sun.ambientIntensity, 0.0f);
     const float texelWorld = light.width / float(shadowResolution);
     const float texelDepth = texelWorld / light.depthRange;
-    u.shadowParams = {shadowsOn ? 1.0f : 0.0f, float(std::clamp(s.shadow.pcfRadius, 0, 4)), 1.0f / float(shadowResolution),
+    u.shadowParams = {shadowsOn ? 1.0f : 0.0f, float(std::clamp(s.shadow.pcfRadius, 0, 5)), 1.0f / float(shadowResolution),
                       s.shadow.normalOffset * texelWorld};
     u.shadowBias = {s.shadow.constantBias * texelDepth, s.shadow.slopeBias * texelDepth, 10.0f, 0.0f};
+    // The sun's projection is orthographic: a caster a world distance d above its receiver
+    // blurs its edge over a disc of radius d * tan(angularDiameter / 2), whatever the depths.
+    const float tanHalfAngle = std::tan(glm::radians(std::clamp(s.sun.angularDiameterDeg, 0.0f, 20.0f)) * 0.5f);
+    const float maxRadius = std::max(s.shadow.pcssMaxRadius, 0.0f);
+    u.shadowSoft = {tanHalfAngle * light.depthRange / light.extent.x, tanHalfAngle * light.depthRange / light.extent.y,
+                    std::clamp(s.shadow.pcssMinRadius, 0.0f, maxRadius), maxRadius};
     u.skyParams = {std::cos(glm::radians(s.sky.sunDiscDegrees)), s.sky.sunDiscScale, s.sky.glowStrength,
                    s.sky.glowExponent};
     // The sky darkens as the sun sinks, and a band of the sun's colour rises along the horizon on

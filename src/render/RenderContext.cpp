@@ -402,12 +402,16 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
     VkCommandBuffer cmd = frame.cmd;
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame.index);
     SceneConstants base{.debugView = uint32_t(std::clamp(settings.debugView, 0, 7)),
-                        .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 4)),
+                        .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 5)),
                         .shadows = shadowsOn ? 1u : 0u,
                         .countLights = countLights ? 1u : 0u,
                         .sunLit = view.sunIntensity > 0.0f ? 1u : 0u,
                         .materialModel = uint32_t(std::clamp(settings.material.model, 0, 1)),
                         .energyCompensation = settings.material.energyCompensation ? 1u : 0u};
+    if (base.pcfRadius == PENUMBRA_SHADOW_PCSS) { // other filters keep one pipeline whatever these are
+        base.pcssBlockerSamples = uint32_t(std::clamp(settings.shadow.pcssBlockerSamples, 1, 64));
+        base.pcssFilterSamples = uint32_t(std::clamp(settings.shadow.pcssFilterSamples, 1, 64));
+    }
     ScenePassInput input;
     input.opaque = base;
     input.opaque.lightMode = plan.opaqueMode;

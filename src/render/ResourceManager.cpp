@@ -57,7 +57,7 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 std::vector<uint32_t> sceneSpecialization(const SceneConstants& c, uint32_t maps) {
     return {c.debugView, c.pcfRadius,   c.shadows,       maps,
             c.lightMode, c.countLights, c.sunLit,        c.materialModel,
-            c.energyCompensation};
+            c.energyCompensation, c.pcssBlockerSamples, c.pcssFilterSamples};
 }
 
 std::vector<BindingDesc> materialBindings() {

@@ -49,7 +49,7 @@ enum class MaterialPass : uint32_t {
     GBuffer,   // the deferred G-buffer (gbuffer.frag, two RGBA16F targets)
 };
 
-// Frame-level specialization constants of scene-pass shaders (constant_id 0..2, 4..8); constant 3
+// Frame-level specialization constants of scene-pass shaders (constant_id 0..2, 4..10); constant 3
 // is the material's maps. Compiling them in removes per-pixel branches, which
 // software rasterizers such as lavapipe execute on both sides.
 struct SceneConstants {
@@ -61,12 +61,14 @@ struct SceneConstants {
     uint32_t sunLit = 1;      // 0: the sun adds no direct light (dark or below the horizon), compiled out
     uint32_t materialModel = 0;      // PENUMBRA_MODEL_* (constant 7)
     uint32_t energyCompensation = 1; // constant 8
+    uint32_t pcssBlockerSamples = 8; // constants 9 and 10 (lighting.glsl)
+    uint32_t pcssFilterSamples = 16;
     MaterialPass pass = MaterialPass::Color;
     bool depthPrepassed = false; // depth already laid down: test LESS_OR_EQUAL, do not write
     bool operator==(const SceneConstants&) const = default;
 };
 
-// The specialization constants 0..8 of the scene shaders for these constants and material maps.
+// The specialization constants 0..10 of the scene shaders for these constants and material maps.
 std::vector<uint32_t> sceneSpecialization(const SceneConstants& c, uint32_t maps);
 
 // Set 1 of the scene shaders: a material's textures (material.glsl), white where it has none.

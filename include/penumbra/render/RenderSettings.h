@@ -41,7 +41,16 @@ struct ShadowSettings {
     // 2048 texels over the default scene's ~30-unit bounds is ~1.5 cm a texel: crisp contact
     // shadows at 16 MiB of D32; larger buys nothing visible there.
     int resolution = 2048;
-    int pcfRadius = 1;           // 0 = hard, 1 = 3x3, 2 = 5x5, 3 = 7x7, 4 = rotated 16-tap Poisson disk
+    // 0 = hard, 1 = 3x3, 2 = 5x5, 3 = 7x7, 4 = rotated 16-tap Poisson disk, 5 = PCSS (contact-hardening:
+    // a blocker search, then a filter as wide as the penumbra sun.angularDiameter casts from there).
+    int pcfRadius = 1;
+    // PCSS: depth gathers (4 texels each) of the blocker search, bilinear comparison taps of the
+    // filter, and the filter's radius bounds in texels: the least keeps contact shadows from
+    // aliasing, the most bounds the cost (and the blocker search's reach).
+    int pcssBlockerSamples = 8;
+    int pcssFilterSamples = 16;
+    float pcssMinRadius = 1.0f;
+    float pcssMaxRadius = 16.0f;
     // Biases are in shadow-map texels (one texel's world footprint), so they mean the same at
     // every resolution and scene size.
     float constantBias = 1.0f;   // depth offset of the receiver

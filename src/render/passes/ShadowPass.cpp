@@ -98,7 +98,8 @@ ShadowPass::LightFit ShadowPass::fitLight(glm::vec3 toSun, glm::vec3 bmin, glm::
     LightFit fit;
     fit.viewProj =
         glm::ortho(lo.x - margin, hi.x + margin, lo.y - margin, hi.y + margin, -hi.z - margin, -lo.z + margin) * view;
-    fit.width = std::max(hi.x - lo.x, hi.y - lo.y) + 2.0f * margin;
+    fit.extent = glm::vec2(hi.x - lo.x, hi.y - lo.y) + 2.0f * margin;
+    fit.width = std::max(fit.extent.x, fit.extent.y);
     fit.depthRange = hi.z - lo.z + 2.0f * margin;
     return fit;
 }

@@ -29,6 +29,7 @@ public:
     struct LightFit {
         glm::mat4 viewProj{1.0f};
         float width = 1.0f;      // world extent of the map (the larger side)
+        glm::vec2 extent{1.0f};  // world extent of the map along its u and v axes
         float depthRange = 1.0f; // world distance from the near to the far plane
     };
     // Orthographic light view-projection covering the box [boundsMin, boundsMax] seen from
