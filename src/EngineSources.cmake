@@ -88,6 +88,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/GerstnerExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowBiasExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/PenumbraExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsSceneRig.cpp

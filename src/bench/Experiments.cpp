@@ -6,6 +6,7 @@ namespace penumbra {
 std::unique_ptr<Experiment> makeGerstnerExperiment();
 std::unique_ptr<Experiment> makeShadowBiasExperiment();
 std::unique_ptr<Experiment> makeShadowExperiment();
+std::unique_ptr<Experiment> makePenumbraExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
 std::unique_ptr<Experiment> makeLightsExperiment();
 std::unique_ptr<Experiment> makeRasterComputeExperiment();
@@ -17,6 +18,7 @@ std::unique_ptr<Experiment> makeReferenceExperiment();
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
     out.push_back(makeShadowExperiment());
+    out.push_back(makePenumbraExperiment());
     out.push_back(makeShadowBiasExperiment());
     out.push_back(makeGerstnerExperiment());
     out.push_back(makeTonemapExperiment());

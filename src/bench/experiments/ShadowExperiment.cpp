@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// shadows: shadow-map resolution 256..8192 x filter (hard, PCF 3x3 / 5x5 / 7x7) -> how often the
+// shadows: shadow-map resolution 256..8192 x filter (hard, PCF 3x3 / 5x5 / 7x7, rotated Poisson,
+// PCSS at two sample budgets) -> how often the
 // GPU's lit/shadowed state disagrees with the CPU ray tracer's hard shadow rays, and the HDR
 // error against its image, per GPU ms. Scene: a ground plane, a box, a sphere and a thin pillar
 // under a 35-degree sun; the reference traces the very same meshes and world matrices. A second
@@ -64,7 +65,8 @@ class ShadowExperiment final : public Experiment {
 public:
     std::string name() const override { return "shadows"; }
     std::string description() const override {
-        return "shadow-map resolution 256..8192 x filter (hard, PCF 3x3/5x5/7x7, rotated Poisson): misclassification and HDR RMSE vs ms";
+        return "shadow-map resolution 256..8192 x filter (hard, PCF 3x3/5x5/7x7, rotated Poisson, PCSS): misclassification "
+               "and HDR RMSE vs ms";
     }
     std::vector<std::vector<std::pair<std::string, std::string>>> cases(bool quick) const override {
         const std::vector<std::string> resolutions = quick ? std::vector<std::string>{"256", "1024"}
@@ -72,9 +74,16 @@ public:
         const std::vector<std::string> filters = quick ? std::vector<std::string>{"hard", "pcf3x3"}
                                                        : std::vector<std::string>{"hard", "pcf3x3", "pcf5x5", "pcf7x7", "poisson"};
         std::vector<std::vector<std::pair<std::string, std::string>>> out;
-        for (const auto& r : resolutions)
+        for (const auto& r : resolutions) {
             for (const auto& f : filters)
                 out.push_back({{"shadow.resolution", r}, {"shadow.filter", f}});
+            // PCSS at about the fetches of PCF 5x5 (9 gathers: 4 + 8 here) and of 7x7 (16: 8 + 16).
+            out.push_back({{"shadow.resolution", r}, {"shadow.filter", "pcss"}, {"shadow.pcssBlockerSamples", "4"},
+                           {"shadow.pcssFilterSamples", "8"}});
+            if (!quick)
+                out.push_back({{"shadow.resolution", r}, {"shadow.filter", "pcss"}, {"shadow.pcssBlockerSamples", "8"},
+                               {"shadow.pcssFilterSamples", "16"}});
+        }
         return out;
     }
     Status setUp(BenchContext& c) override {
