@@ -30,6 +30,7 @@ penumbra_add_test(NAME penumbra_scene_tests LIBS penumbra_engine penumbra_test_s
 )
 penumbra_add_test(NAME penumbra_bench_tests LIBS penumbra_engine SOURCES
   bench/ShadowExperimentTests.cpp
+  bench/PenumbraExperimentTests.cpp
   bench/QualityAutoTests.cpp
   bench/ReferenceBenchTests.cpp
 )

@@ -8,6 +8,8 @@
 #include "support/HeadlessFixture.h"
 #include "support/ImageCompare.h"
 
+#include "interop.h"
+
 #include <glm/gtc/quaternion.hpp>
 
 #include <cmath>
@@ -124,6 +126,21 @@ protected:
 TEST_F(LightPipelines, MatchForwardAcrossDepthDiscontinuities) {
     scatter(48, 3.0f);
     expectPipelinesMatchForward("discontinuities");
+}
+
+// PCSS (its blocker search reads the raw depth map, its receiver plane the normal) shades alike
+// in every pipeline, fragment and compute deferred included.
+TEST_F(LightPipelines, MatchForwardWithPcssShadows) {
+    mSettings.shadow.pcfRadius = PENUMBRA_SHADOW_PCSS;
+    mSettings.sun.angularDiameterDeg = 3.0f;
+    mSettings.sun.intensity = 1.5f;
+    scatter(12, 3.0f);
+    expectPipelinesMatchForward("pcss");
+    mSettings.lighting.deferredShading = 0;
+    const Image8 compute = render(LightPipeline::Deferred);
+    mSettings.lighting.deferredShading = 1;
+    const CompareResult r = compareImages(compute, render(LightPipeline::Forward), 1);
+    EXPECT_GE(r.fractionWithin, 0.999) << "compute deferred differs on " << r.pixelsOver << " pixels";
 }
 
 TEST_F(LightPipelines, MatchForwardWithLightsAtAndAroundTheCamera) {

@@ -5,6 +5,8 @@
 #include "penumbra/hierarchy/Primitives.h"
 #include "support/HeadlessFixture.h"
 
+#include "interop.h"
+
 namespace penumbra {
 namespace {
 
@@ -64,6 +66,46 @@ TEST_F(Water, WaterSceneRendersAndMovesWithTime) {
     size_t changed = 0;
     for (size_t i = 0; i < first.rgba.size(); i += 4) changed += first.rgba[i] != second.rgba[i] ? 1 : 0;
     EXPECT_GT(changed, first.rgba.size() / 4 / 10) << "the surface must move with time";
+}
+
+// The water takes PCSS shadows: a box above it darkens the surface below as it does with PCF.
+TEST_F(Water, WaterTakesPcssShadows) {
+    createRender(96, 64);
+    auto grid = mRender->createMesh(makePlane(40.0f, 40.0f, 64), "water");
+    auto box = mRender->createMesh(makeCube(2.0f), "box");
+    MaterialDesc d;
+    d.vertexShader = "water.vert";
+    d.fragmentShader = "water.frag";
+    d.cull = CullMode::None;
+    d.vertexLayout = VertexLayout::PositionOnly;
+    auto water = mRender->createMaterial(d);
+    ASSERT_TRUE(grid.ok() && box.ok() && water.ok());
+    Entity sea = addObject(*grid, *water, {0, 0, 0});
+    mScene.get<Render>(sea)->castShadows = false;
+    // The box (x 2..4, y 0.5..2.5) shades x -0.5..3.5 under a 45-degree sun from +X; the middle
+    // of the image looks at x = 0.5, in its shadow and beside it.
+    addObject(*box, material({0.5f, 0.5f, 0.5f}, 0.0f, 8.0f), {3.0f, 1.5f, 0.0f});
+    addSun({1.0f, 1.0f, 0.0f}, glm::vec3(1.0f), 2.0f);
+    Entity cam = addCamera({0.5f, 10.0f, 3.0f}, {0.5f, 0.0f, 0.0f});
+    auto meanRed = [&](const RenderSettings& s) {
+        renderOnce(cam, s, {.hdr = true}, 0.0);
+        const ImageF& hdr = mRender->capturedHdr();
+        double sum = 0.0;
+        for (uint32_t y = mHeight / 2 - 4; y < mHeight / 2 + 4; ++y)
+            for (uint32_t x = mWidth / 2 - 4; x < mWidth / 2 + 4; ++x) sum += hdr.at(x, y).r;
+        return sum / 64.0;
+    };
+    RenderSettings s;
+    s.sky.enabled = false;
+    s.shadow.enabled = false;
+    const double unshadowed = meanRed(s);
+    s.shadow.enabled = true;
+    s.shadow.pcfRadius = PENUMBRA_SHADOW_PCSS;
+    const double pcss = meanRed(s);
+    s.shadow.pcfRadius = 1;
+    const double pcf = meanRed(s);
+    EXPECT_LT(pcss, 0.9 * unshadowed);
+    EXPECT_NEAR(pcss, pcf, 0.02 * unshadowed);
 }
 
 } // namespace
