@@ -35,12 +35,11 @@ float poissonShadow(vec2 uv, float depth) {
     return sum / 16.0;
 }
 
-// Point i of n of a golden-angle (Vogel) spiral over the unit disc, turned by `turn` radians: even
-// coverage for any n, and Jimenez's remedy for the instability of Poisson sets under motion.
-vec2 vogelDisk(int i, int n, float turn) {
-    float a = float(i) * 2.39996323 + turn;
-    return sqrt((float(i) + 0.5) / float(n)) * vec2(cos(a), sin(a));
-}
+// A golden-angle (Vogel) spiral over the unit disc: point i of n lies at radius sqrt((i + 0.5) / n)
+// in direction `dir`, and the next point's direction is kGoldenTurn * dir. Even coverage for any
+// n, and Jimenez's remedy for the instability of Poisson sets under motion. Turning the direction
+// by a matrix costs no sine or cosine per tap.
+const mat2 kGoldenTurn = mat2(-0.73736888, 0.67549029, -0.67549029, -0.73736888); // 2.39996 rad
 
 // Bilinearly weighted comparison of the 2x2 texels around uv (a gather): a smooth step where a
 // nearest-texel test steps at texel edges.
@@ -76,12 +75,15 @@ vec2 receiverDepthSlope(vec3 n) {
 float pcssShadow(vec2 uv, float depth, vec3 n) {
     float res = 1.0 / frame.shadowParams.z;
     float turn = 6.2831853 * shadowTexelNoise(floor(uv * res));
+    vec2 start = vec2(cos(turn), sin(turn));
     vec2 slope = receiverDepthSlope(n);
     float minR = frame.shadowSoft.z / res, maxR = frame.shadowSoft.w / res;
     vec2 search = clamp(frame.shadowSoft.xy * depth, vec2(minR), vec2(maxR));
     float blockerSum = 0.0, blockers = 0.0;
+    vec2 dir = start;
     for (int i = 0; i < kPcssBlockerSamples; ++i) {
-        vec2 o = vogelDisk(i, kPcssBlockerSamples, turn) * search;
+        vec2 o = sqrt((float(i) + 0.5) / float(kPcssBlockerSamples)) * dir * search;
+        dir = kGoldenTurn * dir;
         vec4 d = textureGather(shadowMapDepth, uv + o, 0);
         // The gather's texel centres lie within half a texel of uv + o: the plane is taken there.
         vec4 b = vec4(lessThan(d, vec4(depth + dot(slope, o))));
@@ -91,16 +93,18 @@ float pcssShadow(vec2 uv, float depth, vec3 n) {
     if (blockers == 0.0) return 1.0;
     vec2 radius = clamp(frame.shadowSoft.xy * max(depth - blockerSum / blockers, 0.0), vec2(minR), vec2(maxR));
     float sum = 0.0;
+    dir = start;
     for (int i = 0; i < kPcssFilterSamples; ++i) {
-        vec2 o = vogelDisk(i, kPcssFilterSamples, turn) * radius;
+        vec2 o = sqrt((float(i) + 0.5) / float(kPcssFilterSamples)) * dir * radius;
+        dir = kGoldenTurn * dir;
         sum += bilinearShadow(uv + o, depth + dot(slope, o), res);
     }
     return sum / float(kPcssFilterSamples);
 }
 
 // Fraction of the sun reaching a surface point: 1 lit, 0 shadowed. Percentage-closer filtering
-// over a (2r+1)^2 texel footprint with hardware depth comparison, or Poisson / PCSS (kPcfRadius). p: shadowCoord() of the point,
-// n: its shading normal.
+// over a (2r+1)^2 texel footprint with hardware depth comparison, or Poisson / PCSS (kPcfRadius).
+// p: shadowCoord() of the point, n: its shading normal.
 float shadowFactorAt(vec3 p, vec3 n) {
     if (!kShadows) return 1.0;
     // Faces turned away from the sun get no direct light whatever the map says.
