@@ -188,8 +188,13 @@ public:
                                                        : std::vector<std::string>{"hard", "pcf3x3", "pcf5x5", "pcf7x7",
                                                                                   "poisson", "pcss"};
         std::vector<std::vector<std::pair<std::string, std::string>>> out;
-        for (const auto& d : diameters)
+        for (const auto& d : diameters) {
             for (const auto& f : filters) out.push_back({{"sun.angularDiameter", d}, {"shadow.filter", f}});
+            // PCSS at half the default samples: about the fetches of PCF 5x5 (4 + 8 against 9 gathers).
+            if (!quick)
+                out.push_back({{"sun.angularDiameter", d}, {"shadow.filter", "pcss"}, {"shadow.pcssBlockerSamples", "4"},
+                               {"shadow.pcssFilterSamples", "8"}});
+        }
         return out;
     }
     Status setUp(BenchContext& c) override {
