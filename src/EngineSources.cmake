@@ -12,6 +12,7 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/DfgLut.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/AtmosphereModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/AtmospherePass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/IblPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/CameraRelative.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ShadowPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ScenePass.cpp

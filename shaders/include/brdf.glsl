@@ -30,6 +30,8 @@ struct Shading {
     float alpha;        // PBR: roughness^2
     vec3 energy;        // PBR: the multiple-scattering compensation of the specular lobe
     vec3 ambient;       // reflected toward the viewer from a uniform environment of radiance 1, occlusion included
+    vec3 ambientDiffuse;  // PBR: its diffuse part (times the environment's irradiance / pi)
+    vec3 ambientSpecular; // PBR: its specular part (times the prefiltered environment)
     float specStrength; // Blinn-Phong
     float shininess;    // Blinn-Phong
 };
@@ -52,6 +54,8 @@ Shading blinnPhongShading(vec3 albedo, float specStrength, float shininess) {
     s.alpha = 1.0;
     s.energy = vec3(1.0);
     s.ambient = albedo;
+    s.ambientDiffuse = albedo;
+    s.ambientSpecular = vec3(0.0);
     s.specStrength = specStrength;
     s.shininess = shininess;
     return s;
@@ -67,7 +71,10 @@ Shading pbrShading(vec3 base, float metallic, float roughness, float occlusion, 
     s.energy = kEnergyCompensation ? 1.0 + s.f0 * (1.0 / max(dfg.x + dfg.y, 1e-3) - 1.0) : vec3(1.0);
     vec3 specularAlbedo = (s.f0 * dfg.x + dfg.y) * s.energy;
     s.diffuse = (1.0 - clamp(metallic, 0.0, 1.0)) * base * (1.0 - specularAlbedo);
-    s.ambient = clamp(occlusion, 0.0, 1.0) * (s.diffuse + specularAlbedo);
+    float ao = clamp(occlusion, 0.0, 1.0);
+    s.ambientDiffuse = ao * s.diffuse;
+    s.ambientSpecular = ao * specularAlbedo;
+    s.ambient = s.ambientDiffuse + s.ambientSpecular;
     s.specStrength = 0.0;
     s.shininess = 1.0;
     return s;

@@ -3,6 +3,7 @@
 #define PENUMBRA_LIGHTING_GLSL
 #include "shadow_coord.glsl"
 #include "brdf.glsl"
+#include "ibl_lookup.glsl"
 
 // Scene-pass options compiled in per pipeline variant (SceneConstants in ResourceManager.h).
 layout(constant_id = 1) const int kPcfRadius = 1;
@@ -148,10 +149,13 @@ vec3 shadowMapDebug(vec2 fragCoord) {
     return vec3(pow(textureLod(shadowMapDepth, uv, 0.0).r, 4.0));
 }
 
-// Ambient (a uniform environment of frame.ambientColor) plus the shadowed sun, reflected toward v
-// (unit, toward the viewer).
+// The sky's light (image-based with kIbl, else a uniform environment of frame.ambientColor) plus
+// the shadowed sun, reflected toward v (unit, toward the viewer).
 vec3 sunLighting(Shading s, vec3 n, vec3 v, float shadow) {
-    vec3 ambient = frame.ambientColor.rgb * s.ambient;
+    vec3 ambient;
+    if (kIbl && kPbr)
+        ambient = s.ambientDiffuse * iblDiffuse(n) + s.ambientSpecular * iblSpecular(reflect(-v, n), sqrt(s.alpha));
+    else ambient = frame.ambientColor.rgb * s.ambient;
     if (!kSunLit) return ambient;
     vec3 sun = frame.sunColor.rgb * frame.sunDirection.w;
     return ambient + shadow * sun * reflectedLight(s, n, frame.sunDirection.xyz, v);

@@ -58,6 +58,13 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addBool("sky.enabled", &s.sky.enabled, "draw the sky");
     r.addEnum("sky.model", &s.sky.model, {"physical", "gradient"},
               "physical: Hillaire 2020's atmosphere (sky, sun colour, aerial perspective); gradient: the seed's painted sky");
+    r.addBool("ibl.enabled", &s.ibl.enabled, "light PBR surfaces with the sky (image-based) instead of a constant ambient");
+    r.addInt("ibl.environmentSize", &s.ibl.environmentSize, 16, 1024, "the sky's cube map size");
+    r.addInt("ibl.specularSize", &s.ibl.specularSize, 4, 1024, "the prefiltered (GGX) cube's size at roughness 0");
+    r.addInt("ibl.irradianceSize", &s.ibl.irradianceSize, 1, 64, "the SH9 irradiance cube's size");
+    r.addInt("ibl.samples", &s.ibl.samples, 1, 4096, "GGX samples per prefiltered texel");
+    r.addBool("ibl.rebuildAtOnce", &s.ibl.rebuildAtOnce, "rebuild in one frame when the sky changes (else spread over frames)");
+    r.addBool("ibl.alwaysUpdate", &s.ibl.alwaysUpdate, "rebuild the IBL every frame (to measure its cost)");
     AtmosphereSettings& a = s.atmosphere;
     r.addFloat("atmosphere.planetRadius", &a.planetRadiusKm, 1.0f, 1.0e5f, "planet radius in km");
     r.addFloat("atmosphere.height", &a.heightKm, 1.0f, 1000.0f, "atmosphere thickness in km");

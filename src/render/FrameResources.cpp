@@ -41,6 +41,8 @@ const std::vector<BindingDesc> kFrameBindings{
     {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {14, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading},
     {15, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the sky's irradiance on the ground (1x1)
+    {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // IBL: irradiance cube (ibl_lookup.glsl)
+    {17, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // IBL: prefiltered cube
 };
 // Set 1 of the light compute passes: scene depth, the G-buffer targets, the HDR target.
 // (deferred.frag reads the first three too).
@@ -138,6 +140,13 @@ void FrameResources::setShadowMap(VkImageView view, VkSampler compareSampler, Vk
 void FrameResources::setAtmosphereLuts(const std::array<VkImageView, 5>& views, VkSampler sampler) {
     for (PerFrame& f : mFrames)
         for (uint32_t i = 0; i < 5; ++i) writeImage(mDevice, f.set, 11 + i, views[i], sampler, VK_IMAGE_LAYOUT_GENERAL);
+}
+
+void FrameResources::setIbl(VkImageView irradiance, VkImageView prefiltered, VkSampler sampler) {
+    for (PerFrame& f : mFrames) {
+        writeImage(mDevice, f.set, 16, irradiance, sampler, VK_IMAGE_LAYOUT_GENERAL);
+        writeImage(mDevice, f.set, 17, prefiltered, sampler, VK_IMAGE_LAYOUT_GENERAL);
+    }
 }
 
 const std::vector<BindingDesc>& FrameResources::computeBindings() { return kComputeBindings; }

@@ -43,6 +43,8 @@ public:
     // Points bindings 11..15 at the atmosphere's LUTs (in GENERAL layout). Only while no frame is
     // in flight.
     void setAtmosphereLuts(const std::array<VkImageView, 5>& views, VkSampler sampler);
+    // Points bindings 16 and 17 at the IBL cubes (GENERAL layout). Only while no frame is in flight.
+    void setIbl(VkImageView irradiance, VkImageView prefiltered, VkSampler sampler);
 
 private:
     void createDfgLut();

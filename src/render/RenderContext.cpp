@@ -13,6 +13,7 @@
 #include "render/SceneTargets.h"
 #include "render/AtmosphereModel.h"
 #include "render/passes/AtmospherePass.h"
+#include "render/passes/IblPass.h"
 #include "render/passes/DeferredLightingPass.h"
 #include "render/passes/GeometryPass.h"
 #include "render/passes/LightCullPass.h"
@@ -102,7 +103,8 @@ Status RenderContext::init() {
     for (const char* name : {"scene.vert", "scene.frag", "gbuffer.frag", "shadow.vert", "fullscreen.vert", "sky.vert",
                              "sky.frag", "post.frag", "light_tiles.comp", "light_clusters.comp", "deferred.comp", "deferred.frag",
                              "atmosphere_transmittance.comp", "atmosphere_multiscatter.comp", "atmosphere_skyview.comp",
-                             "atmosphere_aerial.comp", "atmosphere_irradiance.comp"})
+                             "atmosphere_aerial.comp", "atmosphere_irradiance.comp", "ibl_environment.comp",
+                             "ibl_sh.comp", "ibl_irradiance.comp", "ibl_prefilter.comp"})
         if (auto s = mShaders->get(name); !s) return s.error();
     mPipelines = std::make_unique<PipelineCache>(*mDevice, *mShaders, *mFrames);
     mFrameResources = std::make_unique<FrameResources>(*mDevice, *mResources);
@@ -118,6 +120,7 @@ Status RenderContext::init() {
     mDeferred = std::make_unique<DeferredLightingPass>(*mPipelines, *mFrameResources);
     mLightBuffers = std::make_unique<LightBuffers>(*mDevice, *mResources, *mFrameResources);
     mAtmosphere = std::make_unique<AtmospherePass>(*mDevice, *mResources, *mPipelines, *mFrameResources);
+    mIbl = std::make_unique<IblPass>(*mDevice, *mResources, *mPipelines, *mFrameResources);
     mLightingProfile = profileForDevice(mConfig.lightingProfiles, mDevice->info().name);
     mLog.info("render", "light pipeline profile for " + mDevice->info().name + ": '" + mLightingProfile.device +
                             "' from " + mLightingProfile.source);
@@ -145,6 +148,7 @@ RenderContext::~RenderContext() {
     mOverlay.reset();
     mFloorProbe.reset();
     mPostPass.reset();
+    mIbl.reset();
     mAtmosphere.reset();
     mLightBuffers.reset();
     mDeferred.reset();
@@ -254,6 +258,23 @@ namespace {
 
 constexpr uint64_t kMaxGridWords = 32u << 20; // 128 MiB of light lists at most
 
+bool iblOn(const RenderSettings& s) { return s.ibl.enabled && s.material.model == int(ShadingModel::Pbr); }
+
+// What the sky looks like (the IBL is rebuilt when it changes): the sun, the painted sky's terms
+// and the atmosphere with the camera's altitude. Never 0.
+uint64_t skyKey(const gpu::FrameUniforms& u, const gpu::AtmosphereUniforms& a, const RenderSettings& s) {
+    uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* data, size_t size) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (size_t i = 0; i < size; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    mix(&s.sky.model, sizeof(s.sky.model));
+    mix(&u.sunDirection, sizeof(glm::vec4) * 2); // direction, intensity and colour
+    mix(&u.skyParams, sizeof(glm::vec4) * 3);    // the painted sky's disc, horizon and sun terms
+    mix(&a, sizeof(a));
+    return h ? h : 1;
+}
+
 uint32_t nextPowerOfTwo(uint32_t v) {
     uint32_t p = 1;
     while (p < v && p < (1u << 31)) p <<= 1;
@@ -327,6 +348,11 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mFrames->waitIdle(); // every frame set points at the LUTs
         mAtmosphere->recreate(settings.atmosphere);
     }
+    const bool ibl = iblOn(settings);
+    if (ibl && mIbl->needsRecreate(settings.ibl)) {
+        mFrames->waitIdle(); // every frame set points at the cubes
+        mIbl->recreate(settings.ibl);
+    }
     std::memcpy(mFrameResources->uniforms(frame->index), &uniforms, sizeof(uniforms));
     const gpu::WaterUniforms water = makeWaterUniforms(settings.water);
     std::memcpy(mFrameResources->waterUniforms(frame->index), &water, sizeof(water));
@@ -342,9 +368,11 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         mShadowPass->record(cmd, drawn, *mManager, frameSet, mDrawCalls);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
     }
-    if (physicalSky) {
+    if (physicalSky || ibl) {
         mFrames->beginPass(*frame, uint32_t(PassId::Sky));
-        mAtmosphere->record(cmd, frameSet, settings.atmosphere, atmosphere, uniforms.invViewProj, view.sunDirection);
+        if (physicalSky)
+            mAtmosphere->record(cmd, frameSet, settings.atmosphere, atmosphere, uniforms.invViewProj, view.sunDirection);
+        if (ibl) mIbl->record(cmd, frameSet, settings.ibl, skyKey(uniforms, atmosphere, settings), physicalSky);
         mFrames->endPass(*frame, uint32_t(PassId::Sky));
     }
     // The shadow map above drew every caster; the camera's passes draw what it can see.
@@ -430,7 +458,8 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
                         .sunLit = view.sunIntensity > 0.0f ? 1u : 0u,
                         .materialModel = uint32_t(std::clamp(settings.material.model, 0, 1)),
                         .energyCompensation = settings.material.energyCompensation ? 1u : 0u,
-                        .physicalSky = settings.sky.model == int(SkyModel::Physical) ? 1u : 0u};
+                        .physicalSky = settings.sky.model == int(SkyModel::Physical) ? 1u : 0u,
+                        .ibl = iblOn(settings) ? 1u : 0u};
     base.aerialPerspective = base.physicalSky && aerialPerspectiveNeeded(settings.atmosphere, glm::vec3(0.0f),
                                                                            view.boundsMin, view.boundsMax)
                                  ? 1u

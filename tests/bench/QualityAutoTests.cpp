@@ -50,6 +50,7 @@ Measured measure(const std::string& sceneName, const QualityChoice& choice, Log&
     EXPECT_TRUE(loaded.ok()) << loaded.error().message;
     if (!loaded) return {};
     for (const auto& [key, value] : choice.settings) EXPECT_TRUE(registry.set(key, value).ok()) << key;
+    settings.ibl.enabled = false; // as the quality experiment: the reference's ambient is constant
     CameraController camera;
     camera.setOrbit(loaded->focus, loaded->distance, loaded->yawDeg, loaded->pitchDeg);
     camera.apply(*scene.get<Transform>(loaded->camera));

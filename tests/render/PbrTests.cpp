@@ -20,6 +20,7 @@ RenderSettings pbrSettings() {
     RenderSettings s;
     s.material.model = int(ShadingModel::Pbr);
     s.sky.model = int(SkyModel::Gradient); // the sun unfiltered by an atmosphere (AtmosphereTests.cpp)
+    s.ibl.enabled = false;                 // the constant ambient: a uniform environment
     s.sky.enabled = false;
     s.shadow.enabled = false;
     s.sun.ambientColor = {0.4f, 0.5f, 0.6f};

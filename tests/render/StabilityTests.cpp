@@ -122,6 +122,8 @@ TEST_F(Stability, SunBelowTheHorizonLeavesOnlyAmbientLight) {
 TEST_F(Stability, SunBelowTheHorizonLightsNoWallAndSkipsTheShadowMap) {
     addObject(mCube, mMaterial, {0, 1, 0}); // its +Z face looks at the camera
     RenderSettings s;
+    // A constant ambient: the sky's own light (IBL) differs between -4 and -60 degrees.
+    s.ibl.enabled = false;
     s.sky.enabled = false;
     s.shadow.cacheStatic = false;
     auto wall = [&](float elevationDeg) {

@@ -37,6 +37,7 @@ class GeometryPass;
 class LightCullPass;
 class DeferredLightingPass;
 class AtmospherePass;
+class IblPass;
 class LightBuffers;
 struct Frame;
 struct LightPlan;
@@ -191,6 +192,7 @@ private:
     std::unique_ptr<LightCullPass> mLightCull;
     std::unique_ptr<DeferredLightingPass> mDeferred;
     std::unique_ptr<AtmospherePass> mAtmosphere;
+    std::unique_ptr<IblPass> mIbl;
     std::unique_ptr<LightBuffers> mLightBuffers;
     LightingProfile mLightingProfile;
     std::unique_ptr<PostPass> mPostPass;

@@ -101,6 +101,18 @@ struct AtmosphereSettings {
     bool alwaysUpdate = false; // recompute every LUT every frame (benchmarks: their full cost)
 };
 
+// Image-based lighting from the sky (PBR): the sky's cube, its SH9 irradiance, a GGX-prefiltered
+// mip chain; it replaces the constant ambient light.
+struct IblSettings {
+    bool enabled = true;
+    int environmentSize = 64; // the sky's cube (with mips for filtered importance sampling)
+    int specularSize = 64;    // the prefiltered cube's mip 0 (up to 6 mips: roughness 0, 0.2, .. 1)
+    int irradianceSize = 8;   // the irradiance cube made from the 9 coefficients
+    int samples = 64;         // GGX samples per prefiltered texel
+    bool rebuildAtOnce = false; // every step in the frame the sky changed (else one step a frame)
+    bool alwaysUpdate = false;  // rebuild every frame (benchmarks: the full cost)
+};
+
 struct SkySettings {
     bool enabled = true;
     int model = static_cast<int>(SkyModel::Physical);
@@ -131,6 +143,7 @@ struct RenderSettings {
     PostSettings post;
     SkySettings sky;
     AtmosphereSettings atmosphere;
+    IblSettings ibl;
     WaterSettings water;
     LightingSettings lighting;
     LightsSceneSettings lights;

@@ -49,6 +49,8 @@ public:
         applySceneSettings(c, mBench);
         RenderSettings& settings = c.settings();
         settings.shadow.cacheStatic = false;
+        // The references light with a constant ambient, not the sky's image (ReferenceScene).
+        settings.ibl.enabled = false;
         const SceneView view = c.measure(mBench.loaded.camera, row, {.hdr = true});
         const ImageF hdr = c.render().capturedHdr();
         const int debugView = settings.debugView;

@@ -88,6 +88,8 @@ public:
     Status run(BenchContext& c, BenchRow& row) override {
         applySceneSettings(c, mBench);
         RenderSettings& settings = c.settings();
+        // The path tracer's environment is the constant ambient, not the sky's image.
+        settings.ibl.enabled = false;
         const SceneView view = c.measure(mBench.loaded.camera, row, {.display = true, .hdr = true});
         const ImageF engine = c.render().capturedHdr();
         auto scene = referenceSceneOf(c.scene(), view, settings);

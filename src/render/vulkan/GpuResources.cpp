@@ -127,6 +127,23 @@ void GpuResources::destroyNow(GpuImage& i) {
     i = GpuImage{};
 }
 
+VkImageView GpuResources::createView(const GpuImage& image, VkImageViewType type, uint32_t baseMip, uint32_t mips,
+                                     const std::string& name) {
+    VkImageViewCreateInfo vi{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                             .image = image.image,
+                             .viewType = type,
+                             .format = image.desc.format,
+                             .subresourceRange = {image.aspect, baseMip, mips, 0, image.layers()}};
+    VkImageView view = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(mDevice.device(), &vi, nullptr, &view));
+    mDevice.setName(view, VK_OBJECT_TYPE_IMAGE_VIEW, name);
+    return view;
+}
+
+void GpuResources::destroyView(VkImageView view) {
+    if (view) vkDestroyImageView(mDevice.device(), view, nullptr);
+}
+
 void GpuResources::immediateSubmit(const std::function<void(VkCommandBuffer)>& record) {
     VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
                                    .commandPool = mPool,

@@ -63,6 +63,11 @@ public:
     void createTexelView(GpuBuffer& buffer, VkFormat format, const std::string& name);
     void destroyNow(GpuBuffer& buffer);
     void destroyNow(GpuImage& image);
+    // A further view of `image`: mip levels [baseMip, baseMip + mips), every layer (a 2D array of
+    // a cube's six faces, for storage writes). Destroyed by the caller (destroyView).
+    VkImageView createView(const GpuImage& image, VkImageViewType type, uint32_t baseMip, uint32_t mips,
+                           const std::string& name);
+    void destroyView(VkImageView view);
 
     // Records into a one-time command buffer, submits and waits (load-time work only).
     void immediateSubmit(const std::function<void(VkCommandBuffer)>& record);
