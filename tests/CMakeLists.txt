@@ -74,7 +74,7 @@ penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference OpenEXR:
   reference/BrdfTests.cpp
   reference/MetallicRoughnessTests.cpp
   reference/ReferenceCacheTests.cpp
-  reference/AtmosphereReferenceTests.cpp reference/AtmosphereMonteCarloTests.cpp
+  reference/AtmosphereReferenceTests.cpp reference/AtmosphereMonteCarloTests.cpp reference/IblReferenceTests.cpp
 )
 # Not a test: times the path tracer on a copy of the default scene (see the file's header).
 add_executable(penumbra_pathtracer_bench reference/PathTracerBench.cpp)
