@@ -1,13 +1,14 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "ibl.glsl"
-// One mip of the prefiltered GGX environment (Karis 2013's split sum, n = v = r): GGX-distributed
+#include "gbuffer.glsl"
+// One mip of the prefiltered GGX environment (an octahedral map, ibl_lookup.glsl) (Karis 2013's split sum, n = v = r): GGX-distributed
 // half vectors over a Hammersley set, each lookup from the environment's mip whose texels cover
 // the sample's share of the lobe (Colbert and Krivanek 2007's filtered importance sampling), the
 // sum weighted by N.L.
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 1, binding = 4) uniform samplerCube environment;
-layout(set = 1, binding = 3, rgba16f) uniform writeonly image2DArray outPrefiltered;
+layout(set = 1, binding = 3, rgba16f) uniform writeonly image2D outPrefiltered;
 layout(push_constant) uniform Push { vec4 params; }; // x = roughness, y = samples, z = environment's mip-0 size
 const float kPi = 3.14159265;
 
@@ -21,10 +22,10 @@ float radicalInverse(uint bits) {
 }
 
 void main() {
-    ivec3 size = imageSize(outPrefiltered);
-    ivec3 px = ivec3(gl_GlobalInvocationID);
+    ivec2 size = imageSize(outPrefiltered);
+    ivec2 px = ivec2(gl_GlobalInvocationID.xy);
     if (px.x >= size.x || px.y >= size.y) return;
-    vec3 n = cubeDirection(uint(px.z), vec2(px.xy), float(size.x));
+    vec3 n = octDecode((vec2(px) + 0.5) / vec2(size) * 2.0 - 1.0);
     float r = max(params.x, 0.045);
     float a2 = r * r * r * r;
     uint samples = uint(params.y);

@@ -95,6 +95,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/BrdfExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/AtmosphereExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/IblExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/LightsSceneRig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/RasterComputeExperiment.cpp

@@ -10,6 +10,7 @@ std::unique_ptr<Experiment> makePenumbraExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
 std::unique_ptr<Experiment> makeBrdfExperiment();
 std::unique_ptr<Experiment> makeAtmosphereExperiment();
+std::unique_ptr<Experiment> makeIblExperiment();
 std::unique_ptr<Experiment> makeLightsExperiment();
 std::unique_ptr<Experiment> makeRasterComputeExperiment();
 std::unique_ptr<Experiment> makeQualityExperiment();
@@ -26,6 +27,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeTonemapExperiment());
     out.push_back(makeBrdfExperiment());
     out.push_back(makeAtmosphereExperiment());
+    out.push_back(makeIblExperiment());
     out.push_back(makeLightsExperiment());
     out.push_back(makeRasterComputeExperiment());
     out.push_back(makeQualityExperiment());

@@ -411,6 +411,11 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     return true;
 }
 
+IblImages RenderContext::captureIbl() {
+    mFrames->waitIdle();
+    return mIbl->readback();
+}
+
 void RenderContext::cullToFrustum(SceneView& view, bool cull) {
     mDrawsCulled = 0;
     if (!cull) return;

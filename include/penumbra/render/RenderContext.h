@@ -65,6 +65,24 @@ struct RenderConfig {
 enum class PassId : uint32_t { Shadow = 0, Scene, Post, Overlay, Prepass, LightCull, Lighting, Sky, Count };
 const char* passName(PassId pass);
 
+// Linear RGB cube faces, Vulkan's face order (+X, -X, +Y, -Y, +Z, -Z), texel (s, t) of a face at
+// faces[f][t * size + s].
+struct CubeImage {
+    uint32_t size = 0;
+    std::array<std::vector<glm::vec3>, 6> faces;
+};
+// An octahedral map (Cigolle et al. 2014): texel (x, y) at texels[y * size + x] holds direction
+// octDecode(((x, y) + 0.5) / size * 2 - 1).
+struct OctahedralImage {
+    uint32_t size = 0;
+    std::vector<glm::vec3> texels;
+};
+struct IblImages {
+    CubeImage environment;
+    OctahedralImage irradiance;               // E / pi
+    std::vector<OctahedralImage> prefiltered; // mip m: roughness m / (mips - 1)
+};
+
 struct RenderStats {
     std::array<double, static_cast<size_t>(PassId::Count)> gpuMs{}; // negative: pass did not run
     double gpuTotalMs = 0.0;
@@ -135,6 +153,9 @@ public:
     bool renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture = {});
     const Image8& capturedDisplay() const { return mCapturedDisplay; }
     const ImageF& capturedHdr() const { return mCapturedHdr; }
+    // The image-based lighting as the last frame left it (waits for the device): the sky's
+    // environment cube (mip 0), the SH9 irradiance map (E / pi) and each prefiltered mip.
+    IblImages captureIbl();
     const std::vector<glm::vec4>& capturedPositions() const { return mCapturedPositions; }
 
     // Runs one device micro-benchmark (`--bench floor`) in `frames` frames of its own, each

@@ -6,6 +6,8 @@
 #include "render/vulkan/Pipelines.h"
 #include "render/vulkan/VulkanDevice.h"
 
+#include <glm/gtc/packing.hpp>
+
 #include <algorithm>
 #include <bit>
 #include <string>
@@ -26,7 +28,7 @@ constexpr uint32_t kShLevelSize = 16; // the environment mip the harmonics sum o
 uint32_t mipCount(uint32_t size) { return uint32_t(std::bit_width(std::max(size, 1u))); }
 uint32_t groups(uint32_t size) { return (size + 7) / 8; }
 
-// Mip `mip` of a cube's six faces from one layout to another, around a blit.
+// Mip `mip` of an image (every layer) from one layout to another, around a blit or a copy.
 void transitionMip(VkCommandBuffer cmd, VkImage image, uint32_t mip, VkImageLayout from, VkImageLayout to,
                    VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                    VkAccessFlags2 dstAccess) {
@@ -40,7 +42,7 @@ void transitionMip(VkCommandBuffer cmd, VkImage image, uint32_t mip, VkImageLayo
                                   .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                   .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                   .image = image,
-                                  .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, 6}};
+                                  .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, VK_REMAINING_ARRAY_LAYERS}};
     const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
                                .pImageMemoryBarriers = &b};
     vkCmdPipelineBarrier2(cmd, &dep);
@@ -92,22 +94,23 @@ void IblPass::createImages(const IblSettings& s) {
     mEnvironment = mResources.createImage({.extent = {envSize, envSize}, .format = kFormat, .usage = usage,
                                            .mipLevels = mEnvironmentMips, .cube = true},
                                           "ibl.environment");
-    mIrradiance = mResources.createImage({.extent = {irrSize, irrSize}, .format = kFormat, .usage = usage, .cube = true},
-                                         "ibl.irradiance");
+    // Octahedral 2D maps (ibl_lookup.glsl): one 2D fetch a pixel instead of a cube's.
+    mIrradiance = mResources.createImage({.extent = {irrSize, irrSize}, .format = kFormat, .usage = usage}, "ibl.irradiance");
     mPrefiltered = mResources.createImage({.extent = {specSize, specSize}, .format = kFormat, .usage = usage,
-                                           .mipLevels = mPrefilteredMips, .cube = true},
+                                           .mipLevels = mPrefilteredMips},
                                           "ibl.prefiltered");
     mEnvironmentStorage = mResources.createView(mEnvironment, VK_IMAGE_VIEW_TYPE_2D_ARRAY, 0, 1, "ibl.environment.storage");
-    mIrradianceStorage = mResources.createView(mIrradiance, VK_IMAGE_VIEW_TYPE_2D_ARRAY, 0, 1, "ibl.irradiance.storage");
+    mIrradianceStorage = mResources.createView(mIrradiance, VK_IMAGE_VIEW_TYPE_2D, 0, 1, "ibl.irradiance.storage");
     for (uint32_t m = 0; m < mPrefilteredMips; ++m)
-        mPrefilteredStorage.push_back(mResources.createView(mPrefiltered, VK_IMAGE_VIEW_TYPE_2D_ARRAY, m, 1,
+        mPrefilteredStorage.push_back(mResources.createView(mPrefiltered, VK_IMAGE_VIEW_TYPE_2D, m, 1,
                                                             "ibl.prefiltered.storage" + std::to_string(m)));
     mResources.immediateSubmit([&](VkCommandBuffer cmd) {
         for (GpuImage* image : {&mEnvironment, &mIrradiance, &mPrefiltered}) {
             transitionImage(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
                             VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
             const VkClearColorValue zero{};
-            const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0, 6};
+            const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0,
+                                                VK_REMAINING_ARRAY_LAYERS};
             vkCmdClearColorImage(cmd, image->image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
         }
         memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -203,21 +206,83 @@ void IblPass::recordStep(VkCommandBuffer cmd, VkDescriptorSet frameSet, uint32_t
         const float size = float(std::max(envSize >> level, 1u));
         bindAndDispatch(cmd, sh, frameSet, 0, {float(level), size, 0.0f, 0.0f}, 1, 1, 1);
         const uint32_t irrSize = mIrradiance.desc.extent.width;
-        bindAndDispatch(cmd, irradiance, frameSet, 0, glm::vec4(0.0f), groups(irrSize), groups(irrSize), 6);
+        bindAndDispatch(cmd, irradiance, frameSet, 0, glm::vec4(0.0f), groups(irrSize), groups(irrSize), 1);
     } else {
         const uint32_t m = step - 2;
         const uint32_t prefilter = mPipelines.acquireBuiltIn(
             {.computeShader = "ibl_prefilter.comp", .layout = mLayout, .name = "pipeline.ibl.prefilter"});
         const uint32_t size = std::max(mPrefiltered.desc.extent.width >> m, 1u);
         const float roughness = mPrefilteredMips > 1 ? float(m) / float(mPrefilteredMips - 1) : 0.0f;
-        bindAndDispatch(cmd, prefilter, frameSet, m,
-                        {roughness, float(std::clamp(mSizes.samples, 1, 4096)), float(envSize), 0.0f}, groups(size),
-                        groups(size), 6);
+        // Roughness 0 is the mirror: one sample along n (at lod 0) is its whole lobe.
+        const int samples = m == 0 ? 1 : std::clamp(mSizes.samples, 1, 4096);
+        bindAndDispatch(cmd, prefilter, frameSet, m, {roughness, float(samples), float(envSize), 0.0f}, groups(size),
+                        groups(size), 1);
     }
+}
+
+IblImages IblPass::readback() {
+    struct Part {
+        const GpuImage* image;
+        uint32_t mip;
+        std::vector<glm::vec3>* out;
+    };
+    IblImages out;
+    out.environment.size = mEnvironment.desc.extent.width;
+    out.irradiance.size = mIrradiance.desc.extent.width;
+    out.prefiltered.resize(mPrefilteredMips);
+    std::vector<std::vector<glm::vec3>> environment(1);
+    std::vector<Part> parts{{&mEnvironment, 0, &environment[0]}, {&mIrradiance, 0, &out.irradiance.texels}};
+    for (uint32_t m = 0; m < mPrefilteredMips; ++m) {
+        out.prefiltered[m].size = std::max(mPrefiltered.desc.extent.width >> m, 1u);
+        parts.push_back({&mPrefiltered, m, &out.prefiltered[m].texels});
+    }
+    VkDeviceSize bytes = 0;
+    std::vector<VkDeviceSize> offsets;
+    for (const Part& p : parts) {
+        const uint32_t size = std::max(p.image->desc.extent.width >> p.mip, 1u);
+        offsets.push_back(bytes);
+        bytes += VkDeviceSize(size) * size * p.image->layers() * 8; // RGBA16F
+    }
+    GpuBuffer staging = mResources.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback,
+                                                "penumbra.ibl.readback");
+    mResources.immediateSubmit([&](VkCommandBuffer cmd) {
+        for (size_t i = 0; i < parts.size(); ++i) {
+            const Part& p = parts[i];
+            const uint32_t size = std::max(p.image->desc.extent.width >> p.mip, 1u);
+            transitionMip(cmd, p.image->image, p.mip, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                          VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                          VK_ACCESS_2_TRANSFER_READ_BIT);
+            const VkBufferImageCopy region{.bufferOffset = offsets[i],
+                                           .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, p.mip, 0, p.image->layers()},
+                                           .imageExtent = {size, size, 1}};
+            vkCmdCopyImageToBuffer(cmd, p.image->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
+            transitionMip(cmd, p.image->image, p.mip, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
+                          VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                          VK_ACCESS_2_MEMORY_READ_BIT);
+        }
+    });
+    const auto* halves = static_cast<const uint16_t*>(staging.mapped());
+    for (size_t i = 0; i < parts.size(); ++i) {
+        const Part& p = parts[i];
+        const uint32_t size = std::max(p.image->desc.extent.width >> p.mip, 1u);
+        const uint16_t* h = halves + offsets[i] / 2;
+        p.out->resize(size_t(size) * size * p.image->layers());
+        for (glm::vec3& t : *p.out) {
+            t = {glm::unpackHalf1x16(h[0]), glm::unpackHalf1x16(h[1]), glm::unpackHalf1x16(h[2])};
+            h += 4;
+        }
+    }
+    const size_t face = size_t(out.environment.size) * out.environment.size;
+    for (uint32_t f = 0; f < 6; ++f)
+        out.environment.faces[f].assign(environment[0].begin() + std::ptrdiff_t(f * face),
+                                        environment[0].begin() + std::ptrdiff_t((f + 1) * face));
+    mResources.destroyNow(staging);
+    return out;
 }
 
 bool IblPass::record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const IblSettings& s, uint64_t skyKey,
                      bool physicalSky) {
+    mSizes.samples = s.samples; // the sample count needs no new images
     if (mBuildingKey == 0) {
         if (skyKey == mBuiltKey && !s.alwaysUpdate) return false;
         mBuildingKey = skyKey;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "penumbra/render/RenderContext.h"
 #include "penumbra/render/RenderSettings.h"
 #include "render/vulkan/GpuResources.h"
 
@@ -13,8 +14,9 @@ class PipelineCache;
 class VulkanDevice;
 
 // Image-based lighting from the sky: the sky rendered into an environment cube (with its mip
-// chain), its projection on 9 spherical harmonics and the irradiance cube made from them, and a
-// GGX-prefiltered cube whose mips are roughness 0..1 (with the DFG LUT, Karis 2013's split sum).
+// chain), its projection on 9 spherical harmonics and the irradiance map made from them, and a
+// GGX-prefiltered map whose mips are roughness 0..1 (with the DFG LUT, Karis 2013's split sum);
+// both maps octahedral 2D images (ibl_lookup.glsl).
 // Rebuilt when the sky changes, one step a frame (the environment, the harmonics, then a
 // prefiltered mip at a time) into the images in use: while the sky changes, the mips lag it by a
 // few frames. The first build runs whole, so the first frame is lit. Images stay in GENERAL.
@@ -32,6 +34,8 @@ public:
     // light is the sun's own).
     bool record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const IblSettings& s, uint64_t skyKey, bool physicalSky);
     bool needsRecreate(const IblSettings& s) const;
+    // Copies the cubes to the host (immediate submission: only while no frame is in flight).
+    IblImages readback();
     void recreate(const IblSettings& s);
 
     // Steps of a full rebuild: environment, harmonics and irradiance, then one per prefiltered mip.
