@@ -13,6 +13,7 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/FrustumCullingTests.cpp
   render/PbrTests.cpp
   render/AtmosphereTests.cpp
+  render/IblTests.cpp
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES
