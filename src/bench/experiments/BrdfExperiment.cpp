@@ -62,6 +62,7 @@ public:
         settings.sun.intensity = 0.0f;
         settings.sun.ambientColor = glm::vec3(1.0f);
         settings.sun.ambientIntensity = 1.0f;
+        settings.ibl.enabled = false; // the uniform sky is the constant ambient light
         settings.post.toneMapper = int(ToneMapper::None);
         MaterialDesc d;
         d.name = "bench.furnace";
