@@ -249,4 +249,12 @@ glm::dvec3 ggxSpecularAlbedo(double nv, glm::dvec3 f0, double roughness) {
     return sum / (double(kAlbedoThetaSteps) * kAlbedoPhiSteps);
 }
 
+glm::dvec3 octahedralTexelDirection(uint32_t x, uint32_t y, uint32_t size) {
+    const glm::dvec2 e = (glm::dvec2(x, y) + 0.5) / double(std::max(size, 1u)) * 2.0 - 1.0;
+    glm::dvec3 n{e.x, e.y, 1.0 - std::abs(e.x) - std::abs(e.y)};
+    if (n.z < 0.0)
+        n = {(1.0 - std::abs(n.y)) * (n.x >= 0.0 ? 1.0 : -1.0), (1.0 - std::abs(n.x)) * (n.y >= 0.0 ? 1.0 : -1.0), n.z};
+    return glm::normalize(n);
+}
+
 } // namespace penumbra

@@ -47,6 +47,10 @@ glm::dvec3 cubeTexelDirection(uint32_t face, uint32_t i, uint32_t j, uint32_t si
 double cubeTexelSolidAngle(uint32_t i, uint32_t j, uint32_t size);
 // The texel containing direction dir (any length > 0). Ties between major axes go to x, then y,
 // then z; s and t on a texel border go to the higher texel, clamped to the face.
+// The direction of texel (x, y) of a size x size octahedral map (Cigolle et al. 2014, the engine's
+// IBL maps): octDecode(((x, y) + 0.5) / size * 2 - 1), unit.
+glm::dvec3 octahedralTexelDirection(uint32_t x, uint32_t y, uint32_t size);
+
 glm::dvec3 sampleCubeNearest(const CubemapF& cube, glm::dvec3 dir);
 
 // Real spherical harmonics for l <= 2 at unit d, in the order (l, m) = (0,0), (1,-1), (1,0),

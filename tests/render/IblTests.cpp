@@ -12,21 +12,13 @@ namespace {
 
 double luminance(glm::dvec3 c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
-glm::dvec3 octahedralDirection(uint32_t x, uint32_t y, uint32_t size) {
-    const glm::dvec2 e = (glm::dvec2(x, y) + 0.5) / double(size) * 2.0 - 1.0;
-    glm::dvec3 n{e.x, e.y, 1.0 - std::abs(e.x) - std::abs(e.y)};
-    if (n.z < 0.0)
-        n = {(1.0 - std::abs(n.y)) * (n.x >= 0.0 ? 1.0 : -1.0), (1.0 - std::abs(n.x)) * (n.y >= 0.0 ? 1.0 : -1.0), n.z};
-    return glm::normalize(n);
-}
-
 template <typename Cpu>
 double meanRelativeError(const OctahedralImage& gpu, uint32_t step, Cpu&& cpu) {
     double sum = 0.0;
     int n = 0;
     for (uint32_t y = step / 2; y < gpu.size; y += step)
         for (uint32_t x = step / 2; x < gpu.size; x += step) {
-            const glm::dvec3 want = cpu(octahedralDirection(x, y, gpu.size));
+            const glm::dvec3 want = cpu(octahedralTexelDirection(x, y, gpu.size));
             if (luminance(want) <= 1e-9) continue;
             sum += std::abs(luminance(glm::dvec3(gpu.texels[size_t(y) * gpu.size + x])) - luminance(want)) /
                    luminance(want);

@@ -30,17 +30,6 @@ CubemapF toCubemap(const CubeImage& c) {
     return out;
 }
 
-// The direction of texel (x, y) of an octahedral map (the inverse of gbuffer.glsl's octEncode).
-glm::dvec3 octahedralDirection(uint32_t x, uint32_t y, uint32_t size) {
-    const glm::dvec2 e = (glm::dvec2(x, y) + 0.5) / double(size) * 2.0 - 1.0;
-    glm::dvec3 n{e.x, e.y, 1.0 - std::abs(e.x) - std::abs(e.y)};
-    if (n.z < 0.0) {
-        const glm::dvec2 s{n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0};
-        n = glm::dvec3((1.0 - std::abs(n.y)) * s.x, (1.0 - std::abs(n.x)) * s.y, n.z);
-    }
-    return glm::normalize(n);
-}
-
 // Mean |gpu - cpu| / cpu in luminance over every `step`-th texel (in x and y) of a map.
 template <typename Cpu>
 double mapError(const OctahedralImage& gpu, uint32_t step, Cpu&& cpu) {
@@ -48,7 +37,7 @@ double mapError(const OctahedralImage& gpu, uint32_t step, Cpu&& cpu) {
     int n = 0;
     for (uint32_t y = step / 2; y < gpu.size; y += step)
         for (uint32_t x = step / 2; x < gpu.size; x += step) {
-            const glm::dvec3 want = cpu(octahedralDirection(x, y, gpu.size));
+            const glm::dvec3 want = cpu(octahedralTexelDirection(x, y, gpu.size));
             if (luminance(want) <= 1e-9) continue;
             const glm::dvec3 got(gpu.texels[size_t(y) * gpu.size + x]);
             sum += std::abs(luminance(got) - luminance(want)) / luminance(want);

@@ -194,7 +194,8 @@ void GpuResources::uploadImage(const GpuImage& dst, const void* data, VkDeviceSi
 
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                      VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, uint32_t layers) {
+                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, uint32_t layers, uint32_t baseMip,
+                     uint32_t mips) {
     VkImageMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
                             .srcStageMask = srcStage,
                             .srcAccessMask = srcAccess,
@@ -205,7 +206,7 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
                             .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                             .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                             .image = image,
-                            .subresourceRange = {aspect, 0, VK_REMAINING_MIP_LEVELS, 0, layers}};
+                            .subresourceRange = {aspect, baseMip, mips, 0, layers}};
     VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &b};
     vkCmdPipelineBarrier2(cmd, &dep);
 }

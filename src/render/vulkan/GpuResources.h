@@ -92,7 +92,8 @@ void transitionImage(VkCommandBuffer cmd, const GpuImage& image, VkImageLayout f
                      VkAccessFlags2 dstAccess);
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                      VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, uint32_t layers = 1);
+                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, uint32_t layers = 1,
+                     uint32_t baseMip = 0, uint32_t mips = VK_REMAINING_MIP_LEVELS);
 
 // Synchronization2 global memory barrier.
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
