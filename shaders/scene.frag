@@ -58,6 +58,9 @@ void main() {
     else if (view == PENUMBRA_DEBUG_ALBEDO) color = albedo;
     else if (view == PENUMBRA_DEBUG_DEPTH) color = vec3(pow(gl_FragCoord.z, 64.0));
     else if (view == PENUMBRA_DEBUG_SHADOW_FACTOR) color = vec3(shadow);
+    else if (view >= PENUMBRA_DEBUG_BRDF_DIFFUSE && view <= PENUMBRA_DEBUG_BRDF_GEOMETRY)
+        color = brdfTermDebug(view, shading, n, frame.sunDirection.xyz, v);
+    else if (view == PENUMBRA_DEBUG_IBL) color = skyLight(shading, n, v);
     else if (view == PENUMBRA_DEBUG_SHADOW_MAP) color = shadowMapDebug(gl_FragCoord.xy);
     else if (view == PENUMBRA_DEBUG_LIGHT_COUNT) {
         uint reaching = 0u;

@@ -97,4 +97,23 @@ vec3 reflectedLight(Shading s, vec3 n, vec3 l, vec3 v) {
     vec3 f = s.f0 + (1.0 - s.f0) * pow5(1.0 - clamp(dot(v, h), 0.0, 1.0));
     return nl * (s.diffuse + (d * vis) * f * s.energy);
 }
+// Debug views of the sun's reflection toward v (PENUMBRA_DEBUG_BRDF_*): the diffuse and specular
+// radiance per unit sun radiance (cosine included), Fresnel's F, GGX's D as D / (1 + D) (so that
+// its peak stays visible) and Smith's G2 = 4 V N.L N.V. Zero below the horizon of l.
+vec3 brdfTermDebug(int view, Shading s, vec3 n, vec3 l, vec3 v) {
+    float nl = dot(n, l);
+    if (!(nl > 0.0) || !kPbr) return vec3(0.0);
+    vec3 h = normalize(l + v);
+    float nh = max(dot(n, h), 0.0), nv = max(dot(n, v), 1e-4);
+    float a2 = s.alpha * s.alpha;
+    float k = nh * nh * (a2 - 1.0) + 1.0;
+    float d = a2 / (3.14159265 * k * k);
+    float vis = 0.5 / (nl * sqrt(nv * nv * (1.0 - a2) + a2) + nv * sqrt(nl * nl * (1.0 - a2) + a2));
+    vec3 f = s.f0 + (1.0 - s.f0) * pow5(1.0 - clamp(dot(v, h), 0.0, 1.0));
+    if (view == PENUMBRA_DEBUG_BRDF_DIFFUSE) return s.diffuse * nl;
+    if (view == PENUMBRA_DEBUG_BRDF_SPECULAR) return 3.14159265 * d * vis * f * s.energy * nl;
+    if (view == PENUMBRA_DEBUG_BRDF_FRESNEL) return f;
+    if (view == PENUMBRA_DEBUG_BRDF_DISTRIBUTION) return vec3(d / (1.0 + d));
+    return vec3(4.0 * vis * nl * nv);
+}
 #endif

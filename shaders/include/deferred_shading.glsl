@@ -57,6 +57,9 @@ vec4 shadeDeferred(ivec2 px) {
     else if (view == PENUMBRA_DEBUG_ALBEDO) color = albedo;
     else if (view == PENUMBRA_DEBUG_DEPTH) color = vec3(pow(depth, 64.0));
     else if (view == PENUMBRA_DEBUG_SHADOW_FACTOR) color = vec3(shadow);
+    else if (view >= PENUMBRA_DEBUG_BRDF_DIFFUSE && view <= PENUMBRA_DEBUG_BRDF_GEOMETRY)
+        color = brdfTermDebug(view, shading, n, frame.sunDirection.xyz, v);
+    else if (view == PENUMBRA_DEBUG_IBL) color = skyLight(shading, n, v);
     else if (view == PENUMBRA_DEBUG_SHADOW_MAP) color = shadowMapDebug(fragCoord);
     else if (view == PENUMBRA_DEBUG_LIGHT_COUNT) color = lightCountColor(evaluated);
     else if (view == PENUMBRA_DEBUG_LIGHT_SPACE) {

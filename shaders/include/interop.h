@@ -23,6 +23,12 @@ using mat4 = glm::mat4;
 #define PENUMBRA_DEBUG_LIGHT_SPACE 5
 #define PENUMBRA_DEBUG_SHADOW_MAP 6
 #define PENUMBRA_DEBUG_LIGHT_COUNT 7
+#define PENUMBRA_DEBUG_BRDF_DIFFUSE 8
+#define PENUMBRA_DEBUG_BRDF_SPECULAR 9
+#define PENUMBRA_DEBUG_BRDF_FRESNEL 10
+#define PENUMBRA_DEBUG_BRDF_DISTRIBUTION 11
+#define PENUMBRA_DEBUG_BRDF_GEOMETRY 12
+#define PENUMBRA_DEBUG_IBL 13
 
 // Shadow filters (shadow.filter, specialization constant 1): 0..3 = box PCF of radius 0..3 texels.
 #define PENUMBRA_SHADOW_POISSON 4

@@ -149,13 +149,18 @@ vec3 shadowMapDebug(vec2 fragCoord) {
     return vec3(pow(textureLod(shadowMapDepth, uv, 0.0).r, 4.0));
 }
 
+// What the sky (image-based with kIbl, else a uniform environment of frame.ambientColor) reflects
+// toward v.
+vec3 skyLight(Shading s, vec3 n, vec3 v) {
+    if (kIbl && kPbr)
+        return s.ambientDiffuse * iblDiffuse(n) + s.ambientSpecular * iblSpecular(reflect(-v, n), sqrt(s.alpha));
+    return frame.ambientColor.rgb * s.ambient;
+}
+
 // The sky's light (image-based with kIbl, else a uniform environment of frame.ambientColor) plus
 // the shadowed sun, reflected toward v (unit, toward the viewer).
 vec3 sunLighting(Shading s, vec3 n, vec3 v, float shadow) {
-    vec3 ambient;
-    if (kIbl && kPbr)
-        ambient = s.ambientDiffuse * iblDiffuse(n) + s.ambientSpecular * iblSpecular(reflect(-v, n), sqrt(s.alpha));
-    else ambient = frame.ambientColor.rgb * s.ambient;
+    vec3 ambient = skyLight(s, n, v);
     if (!kSunLit) return ambient;
     vec3 sun = frame.sunColor.rgb * frame.sunDirection.w;
     return ambient + shadow * sun * reflectedLight(s, n, frame.sunDirection.xyz, v);

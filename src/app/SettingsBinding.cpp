@@ -44,8 +44,10 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("post.value", &s.post.value, 0.0f, 4.0f, "HSV grading: value (brightness) scale");
     r.addBool("debug.nanView", &s.post.nanView, "mark NaN (magenta), Inf (cyan) and clipped (red) pixels");
     r.addEnum("debug.view", &s.debugView,
-              {"none", "normals", "albedo", "depth", "shadow", "lightspace", "shadowmap", "lightcount"},
-              "debug view of the scene pass (lightcount: lights per tile or cluster as a heat map)");
+              {"none", "normals", "albedo", "depth", "shadow", "lightspace", "shadowmap", "lightcount", "diffuse",
+               "specular", "fresnel", "distribution", "geometry", "ibl"},
+              "debug view of the scene pass (lightcount: lights per tile or cluster as a heat map; diffuse .. geometry: "
+              "one term of the sun's PBR reflection; ibl: the sky's light alone)");
     r.addEnum("render.pipeline", &s.lighting.pipeline, {"auto", "forward", "forwardplus", "deferred", "clustered"},
               "light pipeline for point and spot lights (auto: per light count from the device profile)");
     r.addEnum("render.deferredShading", &s.lighting.deferredShading, {"compute", "fragment"},

@@ -456,7 +456,7 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
                                 const RenderSettings& settings, bool shadowsOn, bool countLights) {
     VkCommandBuffer cmd = frame.cmd;
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame.index);
-    SceneConstants base{.debugView = uint32_t(std::clamp(settings.debugView, 0, 7)),
+    SceneConstants base{.debugView = uint32_t(std::clamp(settings.debugView, 0, int(DebugView::Ibl))),
                         .pcfRadius = uint32_t(std::clamp(settings.shadow.pcfRadius, 0, 5)),
                         .shadows = shadowsOn ? 1u : 0u,
                         .countLights = countLights ? 1u : 0u,

@@ -110,6 +110,42 @@ TEST_F(PbrSphere, LitSpherePixelsEqualTheMetallicRoughnessBrdfOnTheCpu) {
     }
 }
 
+// The per-term debug views at the pixel whose normal faces the camera and the sun behind it
+// (n = l = v = h): F = f0, G2 = 1, D = 1 / (pi alpha^2), all from the definitions.
+TEST_F(PbrSphere, BrdfTermViewsShowEachTermOfTheDefinition) {
+    createRender(96, 96);
+    auto mesh = mRender->createMesh(makeUvSphere(1.0f, 128, 64), "sphere");
+    ASSERT_TRUE(mesh.ok());
+    RenderSettings settings = pbrSettings();
+    settings.shadow.enabled = false;
+    const glm::vec3 eye{0.0f, 0.0f, 4.0f};
+    struct Case {
+        glm::vec3 base;
+        float metallic, roughness;
+        glm::vec3 f0;
+    };
+    for (const Case& c : {Case{{0.8f, 0.3f, 0.2f}, 0.0f, 0.5f, glm::vec3(0.04f)},
+                          Case{{0.9f, 0.6f, 0.2f}, 1.0f, 0.3f, {0.9f, 0.6f, 0.2f}}}) {
+        const MaterialHandle material = pbrMaterial(c.base, c.metallic, c.roughness);
+        const Entity entities[] = {addObject(*mesh, material, glm::vec3(0.0f)),
+                                   addSun(glm::normalize(eye), glm::vec3(1.0f), 1.0f), addCamera(eye, {0, 0, 0}, 40.0f)};
+        auto centre = [&](DebugView view) {
+            settings.debugView = int(view);
+            renderOnce(entities[2], settings, {.hdr = true});
+            return glm::vec3(mRender->capturedHdr().at(48, 48));
+        };
+        const glm::vec3 f = centre(DebugView::BrdfFresnel);
+        for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(f[ch], c.f0[ch], 0.01f) << "F channel " << ch;
+        EXPECT_NEAR(centre(DebugView::BrdfGeometry).r, 1.0f, 0.02f);
+        const float alpha = c.roughness * c.roughness, d = 1.0f / (3.14159265f * alpha * alpha);
+        EXPECT_NEAR(centre(DebugView::BrdfDistribution).r, d / (1.0f + d), 0.01f);
+        EXPECT_GT(centre(DebugView::BrdfSpecular).r, 0.0f);
+        if (c.metallic == 1.0f) EXPECT_EQ(centre(DebugView::BrdfDiffuse), glm::vec3(0.0f)) << "metals have no diffuse";
+        for (Entity e : entities) mScene.destroyEntity(e);
+        mRender->destroy(material);
+    }
+}
+
 // Mean HDR value of a white metal sphere of this roughness under a uniform white environment.
 struct FurnaceResult {
     double mean = 0.0, min = 1e9, max = 0.0, expectedMean = 0.0;

@@ -9,7 +9,11 @@
 namespace penumbra {
 
 enum class ToneMapper : int { Aces = 0, Reinhard = 1, None = 2, Hable = 3, Neutral = 4 };
-enum class DebugView : int { None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace, ShadowMap, LightCount };
+// Brdf*: one term of the sun's reflection (PBR; brdf.glsl's brdfTermDebug); Ibl: the sky's light alone.
+enum class DebugView : int {
+    None = 0, Normals, Albedo, Depth, ShadowFactor, LightSpace, ShadowMap, LightCount,
+    BrdfDiffuse, BrdfSpecular, BrdfFresnel, BrdfDistribution, BrdfGeometry, Ibl
+};
 // How point and spot lights are gathered; every one evaluates the same lighting function.
 enum class LightPipeline : int { Auto = 0, Forward, ForwardPlus, Deferred, Clustered };
 const char* lightPipelineName(LightPipeline p);
