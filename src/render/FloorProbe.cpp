@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <vector>
@@ -108,9 +109,11 @@ const GpuBuffer& FloorProbe::vertices(FloorKind kind, uint32_t count, uint32_t w
             const uint32_t cell = k % (perRow * rows);
             const float x = float((cell % perRow) * stride), y = float((cell / perRow) * stride);
             const glm::vec3 a = ndc(x, y), b = ndc(x + 1.5f, y), c = ndc(x, y + 1.5f);
-            // a, b, c winds counter-clockwise in the pipelines' convention (front-facing).
-            for (const glm::vec3& p : kind == FloorKind::Triangles ? std::initializer_list<glm::vec3>{a, b, c}
-                                                                    : std::initializer_list<glm::vec3>{a, c, b}) {
+            // a, b, c winds counter-clockwise in the pipelines' convention (front-facing). (An
+            // initializer_list chosen by ?: would dangle: its array dies with the full-expression.)
+            const bool front = kind == FloorKind::Triangles;
+            const std::array<glm::vec3, 3> corners{a, front ? b : c, front ? c : b};
+            for (const glm::vec3& p : corners) {
                 Vertex vx;
                 vx.position = p;
                 v.push_back(vx);
