@@ -109,11 +109,16 @@ TEST_F(AtmosphereSky, StableForExtremeSunsCamerasAndPrecisions) {
                 render(elevation, altitude, altitude > 50000.0f ? -20.0f : 45.0f, 60.0f);
                 const float sky = maxLuminance();
                 if (elevation == 90.0f) noon = sky;
-                if (elevation == 90.0f) EXPECT_GT(noon, 0.0f);
+                if (elevation == 90.0f) {
+                    EXPECT_GT(noon, 0.0f);
+                }
                 // (From space the limb far away is still sunlit then.)
-                if (elevation == -18.0f && altitude < 1000.0f)
+                if (elevation == -18.0f && altitude < 1000.0f) {
                     EXPECT_LT(sky, 1e-3f * noon) << "astronomical twilight is night";
-                if (elevation == -6.0f && altitude < 1000.0f) EXPECT_GT(sky, 1e-4f * noon) << "civil twilight glows";
+                }
+                if (elevation == -6.0f && altitude < 1000.0f) {
+                    EXPECT_GT(sky, 1e-4f * noon) << "civil twilight glows";
+                }
             }
         }
     }

@@ -18,8 +18,6 @@ bool close(glm::vec3 gpu, glm::vec3 cpu, float absTol, float relTol) {
     return d.x <= tol.x && d.y <= tol.y && d.z <= tol.z;
 }
 
-float luminance(const uint8_t* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
-
 // These expectations are the seed's Blinn-Phong under the seed's painted sky, whose sun reaches
 // the ground unfiltered (PbrTests.cpp and AtmosphereTests.cpp check the defaults).
 RenderSettings isolatedSettings() {

@@ -119,13 +119,13 @@ TEST_F(PbrSphere, BrdfTermViewsShowEachTermOfTheDefinition) {
     RenderSettings settings = pbrSettings();
     settings.shadow.enabled = false;
     const glm::vec3 eye{0.0f, 0.0f, 4.0f};
-    struct Case {
+    struct Term {
         glm::vec3 base;
         float metallic, roughness;
         glm::vec3 f0;
     };
-    for (const Case& c : {Case{{0.8f, 0.3f, 0.2f}, 0.0f, 0.5f, glm::vec3(0.04f)},
-                          Case{{0.9f, 0.6f, 0.2f}, 1.0f, 0.3f, {0.9f, 0.6f, 0.2f}}}) {
+    for (const Term& c : {Term{{0.8f, 0.3f, 0.2f}, 0.0f, 0.5f, glm::vec3(0.04f)},
+                          Term{{0.9f, 0.6f, 0.2f}, 1.0f, 0.3f, {0.9f, 0.6f, 0.2f}}}) {
         const MaterialHandle material = pbrMaterial(c.base, c.metallic, c.roughness);
         const Entity entities[] = {addObject(*mesh, material, glm::vec3(0.0f)),
                                    addSun(glm::normalize(eye), glm::vec3(1.0f), 1.0f), addCamera(eye, {0, 0, 0}, 40.0f)};
@@ -140,7 +140,9 @@ TEST_F(PbrSphere, BrdfTermViewsShowEachTermOfTheDefinition) {
         const float alpha = c.roughness * c.roughness, d = 1.0f / (3.14159265f * alpha * alpha);
         EXPECT_NEAR(centre(DebugView::BrdfDistribution).r, d / (1.0f + d), 0.01f);
         EXPECT_GT(centre(DebugView::BrdfSpecular).r, 0.0f);
-        if (c.metallic == 1.0f) EXPECT_EQ(centre(DebugView::BrdfDiffuse), glm::vec3(0.0f)) << "metals have no diffuse";
+        if (c.metallic == 1.0f) {
+            EXPECT_EQ(centre(DebugView::BrdfDiffuse), glm::vec3(0.0f)) << "metals have no diffuse";
+        }
         for (Entity e : entities) mScene.destroyEntity(e);
         mRender->destroy(material);
     }
@@ -198,7 +200,9 @@ TEST_F(Furnace, WhiteMetalReflectsWhatItReceivesWithCompensationAndLosesTheCpuIn
         // Without compensation the lobe loses what the CPU quadrature says it loses.
         const FurnaceResult off = measure(roughness, false, *mesh);
         EXPECT_NEAR(off.mean, off.expectedMean, 0.01);
-        if (roughness >= 0.5f) EXPECT_LT(off.mean, 0.97);
+        if (roughness >= 0.5f) {
+            EXPECT_LT(off.mean, 0.97);
+        }
         EXPECT_LE(off.max, 1.0 + 1e-3);
     }
 }
