@@ -3,6 +3,7 @@
 
 #include "render/FrameResources.h"
 #include "render/PipelineCache.h"
+#include "render/ResourceManager.h"
 #include "render/vulkan/Pipelines.h"
 #include "render/vulkan/VulkanDevice.h"
 
@@ -153,11 +154,11 @@ void IblPass::bindAndDispatch(VkCommandBuffer cmd, uint32_t pipeline, VkDescript
 void IblPass::recordStep(VkCommandBuffer cmd, VkDescriptorSet frameSet, uint32_t step, bool physicalSky) {
     const uint32_t envSize = mEnvironment.desc.extent.width;
     if (step == 0) {
-        // Constants 6 (kSunLit) off and 9 (kPhysicalSky) as asked, the others their defaults.
+        // The sky without the sun's glow and disc (kSunLit off), physical or painted.
         const uint32_t env = mPipelines.acquireBuiltIn(
             {.computeShader = "ibl_environment.comp",
              .layout = mLayout,
-             .specialization = {0u, 1u, 1u, 0u, 0u, 0u, 0u, 0u, 1u, physicalSky ? 1u : 0u},
+             .specialization = sceneSpecialization({.sunLit = 0, .physicalSky = physicalSky ? 1u : 0u}, 0),
              .name = physicalSky ? "pipeline.ibl.environment.physical" : "pipeline.ibl.environment.gradient"});
         bindAndDispatch(cmd, env, frameSet, 0, glm::vec4(0.0f), groups(envSize), groups(envSize), 6);
         // The mip chain for filtered lookups: each level a linear blit of the one above.

@@ -28,10 +28,10 @@ ScenePass::ScenePass(PipelineCache& pipelines, FrameResources& frame) : mPipelin
     sky.specialization = {1u};
     sky.name = "pipeline.sky.shadowMapView";
     mSkyPipeline[1] = pipelines.acquireBuiltIn(sky);
-    sky.specialization = {0u, 1u, 1u, 0u, 0u, 0u, 0u}; // constant 6 (kSunLit) off, the others their defaults
+    sky.specialization = sceneSpecialization({.sunLit = 0}, 0); // constant 6 (kSunLit) off
     sky.name = "pipeline.sky.sunBelowHorizon";
     mSkyPipeline[2] = pipelines.acquireBuiltIn(sky);
-    sky.specialization = {0u, 1u, 1u, 0u, 0u, 0u, 1u, 0u, 1u, 1u}; // constant 9 (kPhysicalSky) on
+    sky.specialization = sceneSpecialization({.physicalSky = 1}, 0); // constant 9 (kPhysicalSky) on
     sky.name = "pipeline.sky.physical";
     mSkyPipeline[3] = pipelines.acquireBuiltIn(sky);
 }
