@@ -29,7 +29,7 @@ run: build
 	fi
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 clean:
 	rm -rf $(BUILD) out

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace penumbra {
@@ -120,7 +121,8 @@ void ShaderLibrary::writeCache(const std::string& path, const Entry& entry) cons
     data.append(reinterpret_cast<const char*>(entry.spirv.data()), entry.spirv.size() * 4);
     std::error_code ec;
     fs::create_directories(mCacheDir, ec);
-    const std::string tmp = path + ".tmp";
+    // A name of its own per writer: test processes running in parallel share one cache folder.
+    const std::string tmp = path + ".tmp" + std::to_string(std::random_device{}());
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) return; // the cache is an optimisation; an unwritable cache folder is not an error
