@@ -26,6 +26,7 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/LightingProfile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/SceneTargets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/HdrOverridePass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/FloorProbe.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/Frustum.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ImGuiOverlay.cpp
@@ -58,6 +59,9 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorOptions.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorSceneMenu.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorScript.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorReference.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/ReferencePreview.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/ReferenceTrace.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorStats.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorUi.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/ModelInstantiator.cpp

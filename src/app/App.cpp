@@ -110,6 +110,7 @@ bool App::switchScene(const std::string& name) {
         return false;
     }
     mRender->waitIdle();
+    mReference.reset(*mRender);
     releaseScene(mLoaded, mScene, *mRender);
     mLoaded = std::move(*loaded);
     mSource = std::move(source);
@@ -158,6 +159,7 @@ App::FrameResult App::frame(uint64_t index, bool last) {
 
     // The editor edits the scene before it is extracted, so this frame draws the result.
     const RenderStats before = mRender->stats();
+    const ReferenceStatus reference = mReference.status();
     if (mEditor) {
         UiFrameInput in{.stats = &before,
                         .cpuMs = mCpuMs.empty() ? 0.0 : mCpuMs.back(),
@@ -165,7 +167,8 @@ App::FrameResult App::frame(uint64_t index, bool last) {
                         .deviceName = mRender->deviceName(),
                         .scenes = mSceneNames,
                         .currentScene = mLoaded.name,
-                        .scenePath = mSource.path};
+                        .scenePath = mSource.path,
+                        .reference = &reference};
         EditorScene target{mScene, *mRender, mLoaded};
         mEditor->build(float(dt), mRender->targetWidth(), mRender->targetHeight(), in, target);
         mUiMs.push_back(mEditor->lastBuildMs());
@@ -179,8 +182,10 @@ App::FrameResult App::frame(uint64_t index, bool last) {
 
     const bool capture = last && !mOptions.screenshot.empty();
     const double cpuStart = nowSeconds();
-    const bool drawn = mRender->renderFrame(
-        view, mSettings, {.display = capture || requests.screenshot, .includeUi = capture && mOptions.ui});
+    CaptureRequest read{.display = capture || requests.screenshot, .includeUi = capture && mOptions.ui};
+    const RenderSettings drawWith = mReference.beforeFrame(requests.reference, *mRender, mSettings, read);
+    const bool drawn = mRender->renderFrame(view, drawWith, read);
+    if (drawn) mReference.afterFrame(*mRender, mScene, view, mSettings);
     mCpuMs.push_back((nowSeconds() - cpuStart) * 1000.0);
     if (drawn) mGpuMs.push_back(mRender->stats().gpuMs);
     if (mFirstFrameSeconds < 0) mFirstFrameSeconds = nowSeconds() - mStartSeconds;

@@ -5,6 +5,7 @@
 #include "app/DemoScenes.h"
 #include "app/EditorActions.h"
 #include "app/EditorUi.h"
+#include "app/ReferencePreview.h"
 #include "app/SceneLoader.h"
 #include "app/SettingsBinding.h"
 #include "penumbra/core/Log.h"
@@ -56,6 +57,7 @@ private:
     std::unique_ptr<Window> mWindow;
     std::unique_ptr<EditorUi> mEditor;
     std::unique_ptr<RenderContext> mRender;
+    ReferencePreview mReference; // the editor's Reference window
     LoadedScene mLoaded;
     SceneSource mSource;
     RecoveryStore mRecovery;

@@ -9,7 +9,7 @@
 
 namespace penumbra {
 
-float EditorSceneMenu::draw(const UiFrameInput& in, EditorState& state, bool& visible) {
+float EditorSceneMenu::draw(const UiFrameInput& in, EditorState& state, bool& visible, bool& referenceOpen) {
     if (in.scenePath != mLastScenePath) {
         mLastScenePath = in.scenePath;
         const std::string suggestion = in.scenePath.empty() ? in.currentScene + ".json" : in.scenePath;
@@ -51,6 +51,7 @@ float EditorSceneMenu::draw(const UiFrameInput& in, EditorState& state, bool& vi
         }
         if (ImGui::BeginMenu("View")) {
             if (ImGui::MenuItem("Editor", "F1", visible)) visible = !visible;
+            if (ImGui::MenuItem("Reference", nullptr, referenceOpen)) referenceOpen = !referenceOpen;
             ImGui::EndMenu();
         }
         ImGui::Separator();

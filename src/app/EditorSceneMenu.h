@@ -14,7 +14,8 @@ struct UiFrameInput;
 class EditorSceneMenu {
 public:
     // Returns the bar's height in pixels; `visible` is the editor's F1 toggle.
-    float draw(const UiFrameInput& in, EditorState& state, bool& visible);
+    // `referenceOpen`: the Reference window's visibility (View > Reference).
+    float draw(const UiFrameInput& in, EditorState& state, bool& visible, bool& referenceOpen);
 
 private:
     void saveAsPopup(EditorState& state);

@@ -70,6 +70,11 @@ Status EditorScript::run(const EditorAction& a, EditorCommands& commands, Editor
     case Kind::Open: state.requests.open = a.text; return {};
     case Kind::Screenshot: state.requests.screenshot = true; return {};
     case Kind::ReloadShaders: state.requests.reloadShaders = true; return {};
+    case Kind::TraceReference:
+        state.requests.reference.start = true;
+        state.requests.reference.samples = uint32_t(a.value.x);
+        return {};
+    case Kind::ShowReference: state.requests.reference.show = ReferenceDisplay(int(a.value.x)); return {};
     }
     return {};
 }

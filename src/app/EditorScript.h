@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include "app/EditorCommands.h"
+#include "app/ReferenceRequest.h"
 #include "penumbra/core/ParameterRegistry.h"
 
 #include <glm/glm.hpp>
@@ -33,6 +34,8 @@ struct EditorAction {
         Open,
         Screenshot,
         ReloadShaders,
+        TraceReference,
+        ShowReference,
     };
     Kind kind = Kind::Select;
     std::string text;  // entity name, new name, path, scene or parameter key
@@ -86,6 +89,13 @@ public:
     EditorScript& open(std::string scene) { return push({.kind = EditorAction::Kind::Open, .text = std::move(scene)}); }
     EditorScript& screenshot() { return push({.kind = EditorAction::Kind::Screenshot}); }
     EditorScript& reloadShaders() { return push({.kind = EditorAction::Kind::ReloadShaders}); }
+    // The Reference window's "Trace view" at `samples` per pixel, and its display choice.
+    EditorScript& traceReference(uint32_t samples) {
+        return push({.kind = EditorAction::Kind::TraceReference, .value = glm::vec3(float(samples))});
+    }
+    EditorScript& showReference(ReferenceDisplay display) {
+        return push({.kind = EditorAction::Kind::ShowReference, .value = glm::vec3(float(display))});
+    }
 
     bool empty() const { return mActions.empty(); }
     size_t size() const { return mActions.size(); }

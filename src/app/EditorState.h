@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include "app/DemoScenes.h"
+#include "app/ReferenceRequest.h"
 #include "penumbra/hierarchy/Entity.h"
 
 #include <string>
@@ -18,6 +19,7 @@ struct EditorRequests {
     bool reload = false;
     bool screenshot = false;
     bool reloadShaders = false;
+    ReferenceRequest reference; // the Reference window (ReferencePreview carries it out)
 };
 
 // The scene the editor works on; the application owns all three.

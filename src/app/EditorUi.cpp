@@ -18,11 +18,12 @@ constexpr float kLeftWidth = 300.0f;
 constexpr float kRightWidth = 360.0f;
 constexpr float kStatsHeight = 226.0f;
 constexpr float kConsoleHeight = 180.0f;
+constexpr float kReferenceHeight = 128.0f;
 
 // Left column: stats over the hierarchy; right column: options over the inspector; the console
 // along the bottom between them, so the middle of the view stays free.
 struct Layout {
-    EditorRect stats, hierarchy, options, inspector, console;
+    EditorRect stats, hierarchy, options, inspector, console, reference;
 
     Layout(float width, float height, float top) {
         const float y0 = top + kMargin;
@@ -37,6 +38,8 @@ struct Layout {
         const float consoleX = kLeftWidth + 2 * kMargin;
         console = {consoleX, height - kConsoleHeight - kMargin, std::max(rightX - consoleX - kMargin, 200.0f),
                    kConsoleHeight};
+        // Top middle, over the view, as narrow as it can be.
+        reference = {consoleX, y0, std::min(std::max(rightX - consoleX - kMargin, 200.0f), 420.0f), kReferenceHeight};
     }
 };
 
@@ -80,14 +83,16 @@ void EditorUi::build(float dt, uint32_t width, uint32_t height, const UiFrameInp
     EditorCommands commands(scene, mState, mLog);
     if (!scene.hierarchy.isAlive(mState.selected)) mState.selected = {};
     mScript.runNext(commands, mState, mRegistry);
+    if (mState.requests.reference.start || mState.requests.reference.show) mReference.open() = true;
     if (mVisible) {
-        const float top = mMenu.draw(in, mState, mVisible);
+        const float top = mMenu.draw(in, mState, mVisible, mReference.open());
         const Layout layout(io.DisplaySize.x, io.DisplaySize.y, top);
         mStats.draw(layout.stats, in, mLastBuildMs);
         mHierarchy.draw(layout.hierarchy, commands);
         mOptions.draw(layout.options, commands);
         mInspector.draw(layout.inspector, commands);
         mConsole.draw(layout.console);
+        mReference.draw(layout.reference, in.reference, mState);
     }
     ImGui::Render();
     mLastBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

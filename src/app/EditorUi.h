@@ -4,6 +4,7 @@
 #include "app/EditorHierarchy.h"
 #include "app/EditorInspector.h"
 #include "app/EditorOptions.h"
+#include "app/EditorReference.h"
 #include "app/EditorSceneMenu.h"
 #include "app/EditorScript.h"
 #include "app/EditorState.h"
@@ -27,6 +28,7 @@ struct UiFrameInput {
     std::vector<std::string> scenes;
     std::string currentScene;
     std::string scenePath; // file the scene came from; empty for built-in scenes
+    const ReferenceStatus* reference = nullptr; // the Reference window's trace; null: none
 };
 
 // The ImGui editor (docs/editor.md): a menu bar and fixed windows (ImGui 1.86: no docking) for
@@ -74,6 +76,7 @@ private:
     EditorHierarchy mHierarchy;
     EditorInspector mInspector;
     EditorConsole mConsole;
+    EditorReference mReference;
     double mLastBuildMs = 0.0;
 };
 

@@ -20,6 +20,7 @@
 #include "render/PipelineCache.h"
 #include "render/ResourceManager.h"
 #include "render/passes/ImGuiOverlay.h"
+#include "render/passes/HdrOverridePass.h"
 #include "render/passes/PostPass.h"
 #include "render/passes/ScenePass.h"
 #include "render/passes/ShadowPass.h"
@@ -125,6 +126,7 @@ Status RenderContext::init() {
     mLog.info("render", "light pipeline profile for " + mDevice->info().name + ": '" + mLightingProfile.device +
                             "' from " + mLightingProfile.source);
     mPostPass = std::make_unique<PostPass>(*mDevice, *mPipelines, *mFrameResources);
+    mHdrOverride = std::make_unique<HdrOverridePass>(*mResources);
     mPostPass->setInput(mTargets->hdr());
     if (mConfig.ui) mOverlay = std::make_unique<ImGuiOverlay>(*mDevice, *mResources, mFrames->targetFormat());
     return {};
@@ -148,6 +150,7 @@ RenderContext::~RenderContext() {
     mOverlay.reset();
     mFloorProbe.reset();
     mPostPass.reset();
+    mHdrOverride.reset();
     mIbl.reset();
     mAtmosphere.reset();
     mLightBuffers.reset();
@@ -379,6 +382,7 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     cullToFrustum(drawn, settings.frustumCulling);
     recordScene(*frame, plan, drawn, settings, shadowsOn, capture.countLights);
     LightBuffers::recordHostRead(cmd);
+    mHdrOverride->record(cmd, mTargets->hdr());
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
     mPostPass->record(cmd, frame->target, settings.post);
     mFrames->endPass(*frame, uint32_t(PassId::Post));
@@ -409,6 +413,11 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     }
     mFramesRendered++;
     return true;
+}
+
+void RenderContext::setHdrOverride(const ImageF& image) {
+    mFrames->waitIdle(); // a frame in flight may be copying the staged image
+    mHdrOverride->set(image);
 }
 
 IblImages RenderContext::captureIbl() {

@@ -27,7 +27,8 @@ void SceneTargets::create(VkExtent2D extent) {
     mHdr = mResources.createImage({.extent = extent,
                                    .format = kHdrFormat,
                                    .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_STORAGE_BIT},
+                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                            VK_IMAGE_USAGE_STORAGE_BIT},
                                   "penumbra.scene.hdr");
     mDepth = mResources.createImage({.extent = extent,
                                      .format = kDepthFormat,

@@ -43,6 +43,7 @@ struct Frame;
 struct LightPlan;
 class FloorProbe;
 class PostPass;
+class HdrOverridePass;
 class ImGuiOverlay;
 
 struct RenderConfig {
@@ -153,6 +154,11 @@ public:
     bool renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture = {});
     const Image8& capturedDisplay() const { return mCapturedDisplay; }
     const ImageF& capturedHdr() const { return mCapturedHdr; }
+    // Shows `image` (linear RGB, the target's size) in place of the scene from the next frame on:
+    // it replaces the HDR target after the scene passes, so exposure and tone mapping treat it as
+    // the engine's own image. An empty image ends it; a size other than the target's is not shown.
+    // Waits for the device.
+    void setHdrOverride(const ImageF& image);
     // The image-based lighting as the last frame left it (waits for the device): the sky's
     // environment cube (mip 0), the SH9 irradiance map (E / pi) and each prefiltered mip.
     IblImages captureIbl();
@@ -217,6 +223,7 @@ private:
     std::unique_ptr<LightBuffers> mLightBuffers;
     LightingProfile mLightingProfile;
     std::unique_ptr<PostPass> mPostPass;
+    std::unique_ptr<HdrOverridePass> mHdrOverride;
     std::unique_ptr<FloorProbe> mFloorProbe; // made on first use
     std::unique_ptr<ImGuiOverlay> mOverlay;
     Image8 mCapturedDisplay;

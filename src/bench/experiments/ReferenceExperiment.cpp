@@ -9,6 +9,7 @@
 #include "bench/Experiment.h"
 #include "bench/SceneReference.h"
 #include "penumbra/hierarchy/Components.h"
+#include "reference/ErrorHeatMap.h"
 #include "reference/ExrWriter.h"
 #include "reference/ImageMetrics.h"
 #include "reference/PathTracer.h"
@@ -20,8 +21,6 @@
 
 namespace penumbra {
 namespace {
-
-float luminance(const glm::vec4& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 // The engine's default display transform (exposure, Narkowicz's ACES fit, sRGB), for the PNG only.
 Image8 display(const ImageF& hdr, float exposureEv) {
@@ -36,28 +35,6 @@ Image8 display(const ImageF& hdr, float exposureEv) {
         }
         out.rgba[i * 4 + 3] = 255;
     }
-    return out;
-}
-
-// |engine - reference| in luminance over the reference's, 0 (black) .. >= 50 % (white) through
-// blue, red and yellow; grey where either image shows no surface.
-Image8 heatMap(const ImageF& engine, const ImageF& reference, const metrics::PixelMask& mask) {
-    Image8 out{engine.width, engine.height, std::vector<uint8_t>(size_t(engine.width) * engine.height * 4, 255)};
-    for (uint32_t y = 0; y < engine.height; ++y)
-        for (uint32_t x = 0; x < engine.width; ++x) {
-            const size_t i = size_t(y) * engine.width + x;
-            uint8_t* p = &out.rgba[i * 4];
-            if (!mask[i]) {
-                p[0] = p[1] = p[2] = 96;
-                continue;
-            }
-            const float r = luminance(reference.at(x, y));
-            const float e = std::abs(luminance(engine.at(x, y)) - r) / std::max(r, 1e-3f);
-            const float t = std::clamp(e / 0.5f, 0.0f, 1.0f);
-            p[0] = uint8_t(255.0f * std::clamp(3.0f * t - 1.0f, 0.0f, 1.0f));
-            p[1] = uint8_t(255.0f * std::clamp(3.0f * t - 2.0f, 0.0f, 1.0f));
-            p[2] = uint8_t(255.0f * std::clamp(t < 1.0f / 3.0f ? 3.0f * t : 2.0f - 3.0f * t, 0.0f, 1.0f));
-        }
     return out;
 }
 
@@ -130,7 +107,7 @@ public:
         const std::string base = c.options().outDir + "/reference-" + sceneFileName(c.options().scene);
         if (Status s = writeExr(base + ".exr", truth.mean, &truth.standardError); !s) return s;
         const Image8 shown = display(truth.mean, settings.post.exposureEv);
-        const Image8 errors = heatMap(engine, truth.mean, mask);
+        const Image8 errors = errorHeatMap(engine, truth.mean, mask);
         const Image8& engineShown = c.render().capturedDisplay();
         if (Status s = writePng(base + ".png", shown); !s) return s;
         return writePng(base + "-compare.png", sideBySide({&engineShown, &shown, &errors}));
