@@ -70,6 +70,7 @@ penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference OpenEXR:
   reference/ReferenceRendererTests.cpp
   reference/ImageMetricsTests.cpp
   reference/PathTracerTests.cpp
+  reference/PathTracerMaterialTests.cpp
   reference/ExrWriterTests.cpp
   reference/BrdfTests.cpp
   reference/MetallicRoughnessTests.cpp

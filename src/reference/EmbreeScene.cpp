@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "reference/EmbreeScene.h"
 
+#include "reference/MaterialPoint.h"
 #include "reference/RayGeometry.h"
 
 #include <embree3/rtcore.h>
@@ -48,7 +49,36 @@ void recordError(void* userPtr, RTCError code, const char* message) {
 
 bool finite(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+// Embree's context extended by the ray's alpha key (Embree hands the context to filters as is).
+struct AlphaContext {
+    RTCIntersectContext base;
+    uint64_t key = 0;
+};
+
+uint64_t mix64(uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
 } // namespace
+
+// Rejects hits on points of a masked or blended mesh that are not there (MaterialPoint.h).
+void EmbreeScene::alphaFilter(const RTCFilterFunctionNArguments* args) {
+    const auto* mesh = static_cast<const MeshGeometry*>(args->geometryUserPtr);
+    const uint64_t key = reinterpret_cast<const AlphaContext*>(args->context)->key;
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const uint32_t prim = RTCHitN_primID(args->hit, args->N, i);
+        const uint32_t* tri = mesh->indices.data() + size_t(prim) * 3;
+        const float u = RTCHitN_u(args->hit, args->N, i), v = RTCHitN_v(args->hit, args->N, i);
+        const glm::vec2 uv = (1.0f - u - v) * mesh->uvs[tri[0]] + u * mesh->uvs[tri[1]] + v * mesh->uvs[tri[2]];
+        const float opacity = opacityAt(mesh->material, uv);
+        const uint64_t h = mix64(key ^ mix64((uint64_t(RTCHitN_geomID(args->hit, args->N, i)) << 32) | prim));
+        const float random = float(h >> 40) * 0x1p-24f;
+        if (!surfacePresent(mesh->material, opacity, random)) args->valid[i] = 0;
+    }
+}
 
 EmbreeScene::EmbreeScene() : mHandles(std::make_unique<Handles>()) {}
 EmbreeScene::~EmbreeScene() = default;
@@ -88,12 +118,16 @@ Status EmbreeScene::build(const ReferenceScene& scene, uint32_t threads) {
         out.material = in.material;
         const glm::dmat4 world(in.world);
         const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
+        const double handedness = glm::determinant(glm::dmat3(world)) < 0.0 ? -1.0 : 1.0;
         const std::vector<Vertex>& vertices = in.mesh.vertices;
         out.positions.reserve(vertices.size());
         for (const Vertex& v : vertices) {
             out.positions.push_back(glm::vec3(world * glm::dvec4(v.position, 1.0)));
             out.normals.push_back(glm::vec3(normalMatrix * glm::dvec3(v.normal)));
             out.uvs.push_back(v.uv);
+            // As scene.vert: the tangent through the model's linear part, w flipped by a mirror.
+            out.tangents.push_back(glm::vec4(glm::vec3(glm::dmat3(world) * glm::dvec3(v.tangent)),
+                                             float(handedness * double(v.tangent.w))));
         }
         // Degenerate and non-finite triangles are dropped: Embree may report false hits on them.
         const std::vector<uint32_t>& indices = in.mesh.indices;
@@ -128,6 +162,11 @@ Status EmbreeScene::build(const ReferenceScene& scene, uint32_t threads) {
                     v[3 * k + 2] = out.positions[k].z;
                 }
                 std::copy(out.indices.begin(), out.indices.end(), idx);
+                if (hasAlpha(out.material)) {
+                    rtcSetGeometryUserData(g, &out);
+                    rtcSetGeometryIntersectFilterFunction(g, &EmbreeScene::alphaFilter);
+                    rtcSetGeometryOccludedFilterFunction(g, &EmbreeScene::alphaFilter);
+                }
                 rtcCommitGeometry(g);
                 rtcAttachGeometryByID(target, g, m);
             }
@@ -157,9 +196,11 @@ Status EmbreeScene::build(const ReferenceScene& scene, uint32_t threads) {
     return Status::success();
 }
 
-std::optional<SurfaceHit> EmbreeScene::intersect(const ReferenceRay& ray, float tMin, float tMax) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+std::optional<SurfaceHit> EmbreeScene::intersect(const ReferenceRay& ray, float tMin, float tMax,
+                                                 uint64_t alphaKey) const {
+    AlphaContext context;
+    rtcInitIntersectContext(&context.base);
+    context.key = alphaKey;
     RTCRayHit rh;
     rh.ray.org_x = ray.origin.x;
     rh.ray.org_y = ray.origin.y;
@@ -176,7 +217,7 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const ReferenceRay& ray, float 
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(mHandles->all, &context, &rh);
+    rtcIntersect1(mHandles->all, &context.base, &rh);
 
     SurfaceKind kind = SurfaceKind::Mesh;
     bool found = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
@@ -216,6 +257,8 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const ReferenceRay& ray, float 
         hit.shadingNormal = len > 0.0 && std::isfinite(len) ? glm::vec3(n / len) : hit.geometricNormal;
         hit.uv = glm::vec2(w * glm::dvec2(mesh.uvs[tri[0]]) + u * glm::dvec2(mesh.uvs[tri[1]]) +
                            v * glm::dvec2(mesh.uvs[tri[2]]));
+        hit.tangent = glm::vec4(w * glm::dvec4(mesh.tangents[tri[0]]) + u * glm::dvec4(mesh.tangents[tri[1]]) +
+                                v * glm::dvec4(mesh.tangents[tri[2]]));
         hit.hasUv = true;
         hit.object = rh.hit.geomID;
         hit.primitive = mesh.source[rh.hit.primID];
@@ -244,14 +287,15 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const ReferenceRay& ray, float 
     return hit;
 }
 
-bool EmbreeScene::occluded(const ReferenceRay& ray, float tMin, float tMax) const {
+bool EmbreeScene::occluded(const ReferenceRay& ray, float tMin, float tMax, uint64_t alphaKey) const {
     if (!(tMax > tMin)) return false;
     for (const ReferenceSphere& s : mSpheres)
         if (s.castShadows && intersectSphere(ray, s, tMin, tMax)) return true;
     for (const ReferencePlane& p : mPlanes)
         if (p.castShadows && intersectPlane(ray, p, tMin, tMax)) return true;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    AlphaContext context;
+    rtcInitIntersectContext(&context.base);
+    context.key = alphaKey;
     RTCRay r;
     r.org_x = ray.origin.x;
     r.org_y = ray.origin.y;
@@ -265,7 +309,7 @@ bool EmbreeScene::occluded(const ReferenceRay& ray, float tMin, float tMax) cons
     r.mask = ~0u;
     r.id = 0;
     r.flags = 0;
-    rtcOccluded1(mHandles->casters, &context, &r);
+    rtcOccluded1(mHandles->casters, &context.base, &r);
     return r.tfar < 0.0f; // Embree sets tfar to -inf on a hit
 }
 

@@ -15,6 +15,8 @@
 #include <optional>
 #include <vector>
 
+struct RTCFilterFunctionNArguments;
+
 namespace penumbra {
 
 enum class SurfaceKind : uint8_t { Mesh, Sphere, Plane };
@@ -25,6 +27,7 @@ struct SurfaceHit {
     glm::vec3 geometricNormal{0.0f};      // unit, on the front-face side (CCW after `world`)
     glm::vec3 shadingNormal{0.0f};        // unit interpolated vertex normal (geometric if none), not flipped
     glm::vec2 uv{0.0f};                   // interpolated; 0 for spheres and planes
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f}; // interpolated world xyz (not normalised), w handedness
     bool hasUv = false;                   // true for meshes
     SurfaceKind kind = SurfaceKind::Mesh;
     uint32_t object = 0;                  // index in scene.meshes, .spheres or .planes by kind
@@ -44,10 +47,12 @@ public:
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    // Nearest surface with tMin < t < tMax.
-    std::optional<SurfaceHit> intersect(const ReferenceRay& ray, float tMin, float tMax) const;
-    // Whether a shadow caster lies at tMin < t < tMax.
-    bool occluded(const ReferenceRay& ray, float tMin, float tMax) const;
+    // Nearest surface with tMin < t < tMax. Points of masked materials below their cutoff do not
+    // exist; a blended material's point exists when a uniform number hashed from (alphaKey, mesh,
+    // triangle) is below its opacity, so one key gives the same answer every time.
+    std::optional<SurfaceHit> intersect(const ReferenceRay& ray, float tMin, float tMax, uint64_t alphaKey = 0) const;
+    // Whether a shadow caster lies at tMin < t < tMax (with the same alpha rules).
+    bool occluded(const ReferenceRay& ray, float tMin, float tMax, uint64_t alphaKey = 0) const;
 
     // Diagonal of the finite geometry's bounds (planes count by their height), at least 1e-3.
     float sceneScale() const { return mSceneScale; }
@@ -59,12 +64,14 @@ private:
         std::vector<glm::vec3> positions; // world space, per vertex
         std::vector<glm::vec3> normals;   // world space, not normalised
         std::vector<glm::vec2> uvs;
+        std::vector<glm::vec4> tangents;  // world xyz, w flipped under a mirroring `world`
         std::vector<uint32_t> indices;    // 3 per triangle, only non-degenerate ones
         std::vector<uint32_t> source;     // triangle index in the input mesh, per kept triangle
         ReferenceMaterial material;
     };
 
     EmbreeScene();
+    static void alphaFilter(const RTCFilterFunctionNArguments* args);
     Status build(const ReferenceScene& scene, uint32_t threads);
 
     std::unique_ptr<Handles> mHandles;

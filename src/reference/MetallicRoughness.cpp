@@ -22,11 +22,8 @@ float fresnelWeight(float vh) {
 
 MetallicRoughnessLobe::MetallicRoughnessLobe(const ReferenceMaterial& material, bool energyCompensation)
     : mCompensate(energyCompensation) {
-    const glm::vec3 base = glm::max(material.albedo, glm::vec3(0.0f));
-    const float metallic = std::clamp(material.metallic, 0.0f, 1.0f);
+    setBase(material.albedo, material.metallic);
     const float roughness = std::clamp(material.roughness, kMinRoughness, 1.0f);
-    mDiffuse = (1.0f - metallic) * base;
-    mF0 = glm::mix(glm::vec3(0.04f), base, metallic);
     mAlpha = roughness * roughness;
     for (int k = 0; k < kTableSize; ++k) {
         const float nv = (float(k) + 0.5f) / float(kTableSize);
@@ -34,6 +31,50 @@ MetallicRoughnessLobe::MetallicRoughnessLobe(const ReferenceMaterial& material, 
         mE[size_t(k)] = float(e.x);
         mEFc[size_t(k)] = float(e.y);
     }
+}
+
+void MetallicRoughnessLobe::setBase(glm::vec3 baseColor, float metalness) {
+    const glm::vec3 base = glm::max(baseColor, glm::vec3(0.0f));
+    const float metallic = std::clamp(metalness, 0.0f, 1.0f);
+    mDiffuse = (1.0f - metallic) * base;
+    mF0 = glm::mix(glm::vec3(0.04f), base, metallic);
+}
+
+MetallicRoughnessLobe MetallicRoughnessLobe::withBase(glm::vec3 base, float metallic) const {
+    MetallicRoughnessLobe copy = *this;
+    copy.setBase(base, metallic);
+    return copy;
+}
+
+MetallicRoughnessTable::MetallicRoughnessTable(bool energyCompensation) : mCompensate(energyCompensation) {
+    mE.resize(kLevels);
+    mEFc.resize(kLevels);
+    for (int level = 0; level < kLevels; ++level) {
+        const float roughness = kMinRoughness + (1.0f - kMinRoughness) * float(level) / float(kLevels - 1);
+        const float alpha = roughness * roughness;
+        for (int k = 0; k < MetallicRoughnessLobe::kTableSize; ++k) {
+            const float nv = (float(k) + 0.5f) / float(MetallicRoughnessLobe::kTableSize);
+            const glm::dvec2 e = MetallicRoughnessLobe::specularIntegrals(nv, alpha, kThetaSteps, kPhiSteps);
+            mE[size_t(level)][size_t(k)] = float(e.x);
+            mEFc[size_t(level)][size_t(k)] = float(e.y);
+        }
+    }
+}
+
+MetallicRoughnessLobe MetallicRoughnessTable::lobe(glm::vec3 base, float metallic, float roughness) const {
+    MetallicRoughnessLobe out;
+    out.mCompensate = mCompensate;
+    out.setBase(base, metallic);
+    const float r = std::clamp(roughness, kMinRoughness, 1.0f);
+    out.mAlpha = r * r;
+    const float x = (r - kMinRoughness) / (1.0f - kMinRoughness) * float(kLevels - 1);
+    const int i0 = std::clamp(int(x), 0, kLevels - 2);
+    const float f = std::clamp(x - float(i0), 0.0f, 1.0f);
+    for (size_t k = 0; k < size_t(MetallicRoughnessLobe::kTableSize); ++k) {
+        out.mE[k] = mE[size_t(i0)][k] * (1.0f - f) + mE[size_t(i0) + 1][k] * f;
+        out.mEFc[k] = mEFc[size_t(i0)][k] * (1.0f - f) + mEFc[size_t(i0) + 1][k] * f;
+    }
+    return out;
 }
 
 // The half vector's polar angle through the inverse of GGX's D cos(theta_h) distribution, t

@@ -14,12 +14,18 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <vector>
 
 namespace penumbra {
+
+class MetallicRoughnessTable;
 
 class MetallicRoughnessLobe {
 public:
     MetallicRoughnessLobe(const ReferenceMaterial& material, bool energyCompensation);
+    // This lobe's roughness (its tables) with another base colour and metalness: a textured
+    // base colour's point, at the cost of a copy instead of a quadrature.
+    MetallicRoughnessLobe withBase(glm::vec3 base, float metallic) const;
 
     // pi f(l, v) N.L: the radiance reflected toward v per unit radiance from l in the engine's
     // convention (a white Lambertian surface facing a light reflects its radiance). Unit vectors.
@@ -46,6 +52,9 @@ public:
     static constexpr int kTableSize = 64;
 
 private:
+    friend class MetallicRoughnessTable;
+    MetallicRoughnessLobe() = default;
+    void setBase(glm::vec3 base, float metallic);
     float table(const std::array<float, kTableSize>& t, float nv) const;
 
     glm::vec3 mDiffuse{0.0f};
@@ -54,6 +63,23 @@ private:
     bool mCompensate = true;
     // Over nv at (i + 0.5) / kTableSize: E with F = 1 and its part weighted by (1 - V.H)^5.
     std::array<float, kTableSize> mE{}, mEFc{};
+};
+
+// The lobe's tables over perceptual roughness (kLevels levels from 0.045 to 1, linear between
+// them), for materials whose roughness varies per texel; built by the same quadrature at
+// kThetaSteps x kPhiSteps half vectors per entry.
+class MetallicRoughnessTable {
+public:
+    explicit MetallicRoughnessTable(bool energyCompensation);
+    MetallicRoughnessLobe lobe(glm::vec3 base, float metallic, float roughness) const;
+
+    static constexpr int kLevels = 48;
+    static constexpr int kThetaSteps = 128;
+    static constexpr int kPhiSteps = 32;
+
+private:
+    bool mCompensate = true;
+    std::vector<std::array<float, MetallicRoughnessLobe::kTableSize>> mE, mEFc; // by level
 };
 
 } // namespace penumbra

@@ -2,6 +2,7 @@
 #include "reference/PathTracer.h"
 
 #include "reference/Brdf.h"
+#include "reference/MaterialPoint.h"
 #include "reference/RayGeometry.h"
 #include "reference/ReferenceLighting.h"
 #include "reference/Sampling.h"
@@ -76,6 +77,11 @@ Result<std::unique_ptr<PathTracer>> PathTracer::create(const ReferenceScene& sce
     for (const ReferenceMesh& m : scene.meshes) lobes[size_t(SurfaceKind::Mesh)].push_back(lobe(m.material));
     for (const ReferenceSphere& s : scene.spheres) lobes[size_t(SurfaceKind::Sphere)].push_back(lobe(s.material));
     for (const ReferencePlane& p : scene.planes) lobes[size_t(SurfaceKind::Plane)].push_back(lobe(p.material));
+    auto roughnessVaries = [](const ReferenceMaterial& m) {
+        return m.model == MaterialModel::MetallicRoughness && m.metallicRoughnessTexture;
+    };
+    if (std::any_of(scene.meshes.begin(), scene.meshes.end(), [&](const ReferenceMesh& m) { return roughnessVaries(m.material); }))
+        tracer->mRoughnessTable = std::make_unique<MetallicRoughnessTable>(scene.energyCompensation);
     tracer->mPointLights = scene.pointLights;
     tracer->mSpotLights = scene.spotLights;
     tracer->mInvViewProj = glm::inverse(glm::dmat4(scene.proj) * glm::dmat4(scene.view));
@@ -100,7 +106,7 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
     auto visible = [&](const SurfaceHit& hit, glm::vec3 ng, glm::vec3 dir, float distance) {
         ++c.rays;
         const float limit = distance == kInfinity ? kInfinity : distance - c.offset;
-        return !mScene->occluded({offsetOrigin(hit, ng, dir), dir}, 0.0f, limit);
+        return !mScene->occluded({offsetOrigin(hit, ng, dir), dir}, 0.0f, limit, c.rng.key(c.rays));
     };
 
     glm::vec3 radiance(0.0f), throughput(1.0f);
@@ -108,7 +114,7 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
     bool fromCamera = true;
     for (uint32_t depth = 0;; ++depth) {
         ++c.rays;
-        const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, tMax);
+        const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, tMax, c.rng.key(c.rays));
         if (!hit) {
             radiance += throughput * (options.sky ? options.sky(ray.direction) : mAmbient);
             const glm::vec3 d = ray.direction - mToSun;
@@ -119,15 +125,21 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
             break;
         }
         if (depth == 0) cameraHit = true;
-        const ReferenceMaterial& material = *hit->material;
+        // A textured material is evaluated at the hit (MaterialPoint.h); constant ones as they are.
+        const ReferenceMaterial& stored = *hit->material;
+        const bool varies = hasTextures(stored) || stored.emissiveColor != glm::vec3(0.0f);
+        MaterialPoint point;
+        if (varies) point = evaluateMaterial(stored, hit->uv, hit->shadingNormal, hit->tangent);
+        const ReferenceMaterial& material = varies ? point.constants : stored;
         // Emission is found only by hitting it, so it needs no MIS weight.
-        radiance += throughput * material.albedo * material.emissive;
+        if (varies) radiance += throughput * point.emission;
+        else radiance += throughput * material.albedo * material.emissive;
         if (depth >= options.maxDepth) break;
 
         // Both normals turned toward the viewer's side, as ReferenceRenderer (and the GPU's
-        // gl_FrontFacing) do.
+        // gl_FrontFacing) do; a normal map perturbs the shading normal before that.
         const glm::vec3 wo = -ray.direction;
-        glm::vec3 ng = hit->geometricNormal, n = hit->shadingNormal;
+        glm::vec3 ng = hit->geometricNormal, n = varies ? point.normal : hit->shadingNormal;
         if (glm::dot(ng, wo) < 0.0f) {
             ng = -ng;
             n = -n;
@@ -136,7 +148,16 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
         // meshes) would make every BRDF value 0; the geometric normal stands in for it there.
         if (!(glm::dot(n, wo) > 0.0f)) n = ng;
         const auto& lobes = mLobes[size_t(hit->kind)];
-        const Brdf brdf(material, hit->object < lobes.size() && lobes[hit->object] ? &*lobes[hit->object] : nullptr);
+        const MetallicRoughnessLobe* storedLobe =
+            hit->object < lobes.size() && lobes[hit->object] ? &*lobes[hit->object] : nullptr;
+        std::optional<MetallicRoughnessLobe> pointLobe;
+        if (varies && storedLobe) {
+            if (stored.metallicRoughnessTexture && mRoughnessTable)
+                pointLobe = mRoughnessTable->lobe(material.albedo, material.metallic, material.roughness);
+            else
+                pointLobe = storedLobe->withBase(material.albedo, material.metallic);
+        }
+        const Brdf brdf(material, pointLobe ? &*pointLobe : storedLobe);
 
         // Next-event estimation: the sun, then every point and spot light.
         if (sunPdf > 0.0f) {
@@ -266,23 +287,25 @@ ImageF PathTracer::sunVisibility(const PathTracerOptions& options, uint32_t samp
         const double ndcY = (double(y) + 0.5) / double(h) * 2.0 - 1.0;
         const CameraRay camera = cameraRay(mInvViewProj, ndcX, ndcY);
         const ReferenceRay& ray = camera.ray;
-        const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, float(camera.farDistance));
+        SampleStream rng(options.seed, uint64_t(y) * w + x, 0);
+        const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, float(camera.farDistance), rng.key(0));
         if (!hit) return;
+        const ReferenceMaterial& stored = *hit->material;
         glm::vec3 ng = hit->geometricNormal, nrm = hit->shadingNormal;
+        if (stored.normalTexture) nrm = evaluateMaterial(stored, hit->uv, hit->shadingNormal, hit->tangent).normal;
         if (glm::dot(ng, ray.direction) > 0.0f) {
             ng = -ng;
             nrm = -nrm;
         }
         float visible = 0.0f;
         if (glm::dot(nrm, mToSun) > 0.0f) {
-            SampleStream rng(options.seed, uint64_t(y) * w + x, 0);
             const Frame frame(mToSun);
             for (uint32_t s = 0; s < n; ++s) {
                 const glm::vec3 wi = n == 1 && mSunOneMinusCos == 0.0f
                                          ? mToSun
                                          : glm::normalize(frame.toWorld(sampleUniformCone(rng.next2(), mSunOneMinusCos)));
                 const glm::vec3 origin = hit->position + (glm::dot(ng, wi) >= 0.0f ? offset : -offset) * ng;
-                visible += mScene->occluded({origin, wi}, 0.0f, kInfinity) ? 0.0f : 1.0f;
+                visible += mScene->occluded({origin, wi}, 0.0f, kInfinity, rng.key(s + 1)) ? 0.0f : 1.0f;
             }
         }
         out.set(x, y, glm::vec4(glm::vec3(visible / float(n)), 1.0f));

@@ -78,6 +78,8 @@ private:
     glm::vec3 mAmbient{0.0f};
     // By SurfaceKind, then object: the MetallicRoughness materials' lobes (empty for the others).
     std::array<std::vector<std::optional<MetallicRoughnessLobe>>, 3> mLobes;
+    // Lobe tables over roughness, when a MetallicRoughness material has a metallic-roughness texture.
+    std::unique_ptr<MetallicRoughnessTable> mRoughnessTable;
     std::vector<PointLight> mPointLights;
     std::vector<SpotLight> mSpotLights;
     glm::dmat4 mInvViewProj{1.0};

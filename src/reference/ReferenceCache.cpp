@@ -35,6 +35,11 @@ public:
         add(m.albedo);
         for (float f : {m.specular, m.shininess, m.emissive, m.metallic, m.roughness}) add(f);
         add(uint32_t(m.model));
+        for (float f : {m.opacity, m.alphaCutoff, m.normalScale}) add(f);
+        add(uint32_t(m.alpha));
+        add(m.emissiveColor);
+        for (const auto* t : {&m.baseColorTexture, &m.normalTexture, &m.metallicRoughnessTexture, &m.emissiveTexture})
+            add(*t ? (*t)->contentHash() : uint64_t(0));
     }
     uint64_t value() const { return mHash; }
 

@@ -3,9 +3,11 @@
 // Renderer-independent scene for the CPU reference renderer: plain data in world space except
 // for mesh vertices, which are in object space and placed by `world`.
 #include "penumbra/core/MeshData.h"
+#include "reference/ReferenceTexture.h"
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace penumbra {
@@ -13,6 +15,13 @@ namespace penumbra {
 // Which BRDF a material reflects with (MetallicRoughness.h, ReferenceLighting.h; Brdf.h for the
 // path tracer).
 enum class MaterialModel { BlinnPhong, MetallicRoughness };
+
+// How a material's opacity (opacity x the base colour texture's alpha) acts. Mask: a point whose
+// opacity is below alphaCutoff is not there for any ray. Blend: the path tracer finds the surface
+// with probability opacity (stochastic transparency, the expected value of one over-blended
+// layer); ReferenceRenderer composites one layer over what lies behind. Meshes only: spheres and
+// planes are opaque whatever their material says.
+enum class ReferenceAlpha : uint8_t { Opaque, Mask, Blend };
 
 struct ReferenceMaterial {
     glm::vec3 albedo{0.8f}; // linear; the base colour for MetallicRoughness
@@ -22,6 +31,19 @@ struct ReferenceMaterial {
     MaterialModel model = MaterialModel::BlinnPhong;
     float metallic = 0.0f;  // MetallicRoughness only, 0..1
     float roughness = 0.5f; // MetallicRoughness only: perceptual roughness 0..1 (alpha = roughness^2)
+    // Textures and alpha, as shaders/include/material.glsl reads them (meshes only; a sphere or
+    // plane has no uv). Each texture multiplies the matching factor; null: the factor alone.
+    float opacity = 1.0f;
+    ReferenceAlpha alpha = ReferenceAlpha::Opaque;
+    float alphaCutoff = 0.5f;
+    glm::vec3 emissiveColor{0.0f}; // emitted radiance = albedo * emissive + emissiveColor * emissiveTexture.rgb
+    float normalScale = 1.0f;      // scales the normal map's tangent-space x and y
+    std::shared_ptr<const ReferenceTexture> baseColorTexture;  // sRGB; rgb x albedo, a x opacity
+    std::shared_ptr<const ReferenceTexture> normalTexture;     // linear, tangent space (glTF: +Y up)
+    std::shared_ptr<const ReferenceTexture> metallicRoughnessTexture; // linear; G x roughness, B x metallic
+    std::shared_ptr<const ReferenceTexture> emissiveTexture;   // sRGB
+    // The glTF occlusion texture is not read: it stands in for the ambient light the path tracer
+    // computes, so the ground truth must not have it.
 };
 
 // Triangle mesh; counter-clockwise front faces as the GPU culls them (after `world`, so a

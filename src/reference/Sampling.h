@@ -23,6 +23,8 @@ public:
         const float a = next();
         return {a, next()};
     }
+    // A 64-bit hash of (seed, pixel, sample, salt) that leaves the stream where it is.
+    uint64_t key(uint64_t salt) const { return mix(mKey ^ mix(salt + 0x632BE59BD9B4E019ull)); }
 
 private:
     // 64-bit finaliser (xor-shift-multiply), a bijection with full avalanche.
