@@ -4,9 +4,11 @@
 #include "assets/GltfLoader.h"
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/render/RenderContext.h"
+#include "scene/SceneComponents.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <utility>
 
 namespace penumbra {
@@ -28,9 +30,9 @@ MeshData reversedWinding(const MeshData& mesh) {
 // Everything one build creates goes into `out` at once, so that a failure releases exactly it.
 class ModelBuild {
 public:
-    ModelBuild(const Model& model, const std::string& path, HierarchyContext& scene, RenderContext& render,
-               LoadedScene& out)
-        : mModel(model), mPath(path), mScene(scene), mRender(render), mOut(out) {}
+    ModelBuild(std::shared_ptr<const Model> model, const std::string& path, HierarchyContext& scene,
+               RenderContext& render, LoadedScene& out)
+        : mShared(std::move(model)), mModel(*mShared), mPath(path), mScene(scene), mRender(render), mOut(out) {}
 
     Status run() {
         mTextures.resize(mModel.textures.size());
@@ -122,6 +124,8 @@ private:
         auto mat = material(mModel.meshes[meshIndex].primitives[primitive].material);
         if (!mat) return mat.error();
         mScene.add(e, Render{.mesh = *m, .material = *mat});
+        mScene.add(e, SceneModelPrimitive{.model = mShared, .mesh = uint32_t(meshIndex),
+                                          .primitive = uint32_t(primitive), .mirrored = mirrored});
         return {};
     }
 
@@ -189,6 +193,7 @@ private:
         return {};
     }
 
+    std::shared_ptr<const Model> mShared;
     const Model& mModel;
     const std::string& mPath;
     HierarchyContext& mScene;
@@ -236,7 +241,7 @@ Result<LoadedScene> instantiateModel(const std::string& path, HierarchyContext& 
     if (!model) return model.error();
     for (const std::string& w : model->warnings) log.warn("scene", w);
     LoadedScene out;
-    ModelBuild build(*model, path, scene, render, out);
+    ModelBuild build(std::make_shared<const Model>(std::move(*model)), path, scene, render, out);
     if (Status s = build.run(); !s) {
         releaseScene(out, scene, render);
         return s.error();

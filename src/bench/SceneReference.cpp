@@ -1,12 +1,78 @@
 // SPDX-License-Identifier: MIT
 #include "bench/SceneReference.h"
 
+#include "app/ModelInstantiator.h"
 #include "penumbra/hierarchy/Components.h"
 #include "scene/PrimitiveMesh.h"
 #include "render/AtmosphereModel.h"
 #include "scene/SceneComponents.h"
 
+#include <map>
+#include <memory>
+#include <utility>
+
 namespace penumbra {
+namespace {
+
+ReferenceAlpha referenceAlpha(MaterialBlend blend) {
+    return blend == MaterialBlend::Alpha  ? ReferenceAlpha::Blend
+           : blend == MaterialBlend::Mask ? ReferenceAlpha::Mask
+                                          : ReferenceAlpha::Opaque;
+}
+
+// The reference's view of the glTF primitives: every texture of a model made once, sharing the
+// model's decoded image (no second decode, no copy).
+class ModelReferences {
+public:
+    explicit ModelReferences(const RenderSettings& settings) : mSettings(settings) {}
+
+    MeshData mesh(const SceneModelPrimitive& p) const {
+        MeshData mesh = p.model->meshes[p.mesh].primitives[p.primitive].mesh;
+        // As the instantiator: a mirrored draw's mesh is rewound, so its front faces stay front.
+        if (p.mirrored)
+            for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
+        return mesh;
+    }
+
+    ReferenceMaterial material(const SceneModelPrimitive& p) {
+        const Model& model = *p.model;
+        const int index = model.meshes[p.mesh].primitives[p.primitive].material;
+        const ModelMaterial fallback{.name = "model.default"};
+        const ModelMaterial& m = index >= 0 && size_t(index) < model.materials.size() ? model.materials[size_t(index)] : fallback;
+        const MaterialDesc desc = modelMaterialDesc(m); // the factors exactly as the GPU material gets them
+        ReferenceMaterial out = referenceMaterial(desc, mSettings);
+        out.opacity = desc.baseColor.a;
+        out.alpha = desc.blend == BlendMode::Alpha  ? ReferenceAlpha::Blend
+                    : desc.blend == BlendMode::Mask ? ReferenceAlpha::Mask
+                                                    : ReferenceAlpha::Opaque;
+        out.alphaCutoff = desc.alphaCutoff;
+        out.emissiveColor = desc.emissiveColor;
+        out.normalScale = desc.normalScale;
+        out.baseColorTexture = texture(p.model, m.baseColorTexture);
+        out.normalTexture = texture(p.model, m.normalTexture);
+        out.metallicRoughnessTexture = texture(p.model, m.metallicRoughnessTexture);
+        out.emissiveTexture = texture(p.model, m.emissiveTexture);
+        return out;
+    }
+
+private:
+    std::shared_ptr<const ReferenceTexture> texture(const std::shared_ptr<const Model>& model, int index) {
+        if (index < 0 || size_t(index) >= model->textures.size()) return nullptr;
+        std::shared_ptr<const ReferenceTexture>& slot = mTextures[{model.get(), index}];
+        if (!slot) {
+            const ModelTexture& t = model->textures[size_t(index)];
+            if (t.image.width == 0 || t.image.height == 0) return nullptr;
+            // Aliasing: the image lives as long as the model does.
+            slot = std::make_shared<ReferenceTexture>(std::shared_ptr<const Image8>(model, &t.image), t.srgb);
+        }
+        return slot;
+    }
+
+    const RenderSettings& mSettings;
+    std::map<std::pair<const Model*, int>, std::shared_ptr<const ReferenceTexture>> mTextures;
+};
+
+} // namespace
 
 ReferenceMaterial referenceMaterial(const MaterialDescription& m, const RenderSettings& settings) {
     const bool pbr = settings.material.model == int(ShadingModel::Pbr);
@@ -41,24 +107,37 @@ ReferenceMaterial referenceMaterial(const MaterialDesc& m, const RenderSettings&
 Result<ReferenceScene> referenceSceneOf(HierarchyContext& scene, const SceneView& view,
                                         const RenderSettings& settings) {
     ReferenceScene out;
+    ModelReferences models(settings);
     Status failed; // success until an entity has no reference
     scene.each<Render, Transform>([&](Entity e, const Render& render, const Transform& transform) {
         if (!failed) return;
         const std::string who = "entity '" + std::string(scene.name(e)) + "': ";
+        if (const SceneModelPrimitive* part = scene.get<SceneModelPrimitive>(e); part && part->model) {
+            out.meshes.push_back({.mesh = models.mesh(*part),
+                                  .world = transform.world,
+                                  .material = models.material(*part),
+                                  .castShadows = render.castShadows});
+            return;
+        }
         const ScenePrimitive* primitive = scene.get<ScenePrimitive>(e);
         const SceneMaterial* material = scene.get<SceneMaterial>(e);
         if (!primitive || !material) {
-            failed = Error{who + "its mesh or material does not come from a scene file's primitive; the reference cannot trace it"};
+            failed = Error{who + "its mesh or material comes neither from a scene file's primitive nor from a glTF "
+                                 "model; the reference cannot trace it"};
             return;
         }
         const MaterialDescription& m = material->desc;
-        if (!m.albedoTexture.empty() || m.blend != MaterialBlend::Opaque || m.opacity < 1.0f) {
-            failed = Error{who + "textured, blended and masked materials have no reference"};
+        if (!m.albedoTexture.empty()) {
+            failed = Error{who + "a scene file's albedo texture is not kept on the CPU; the reference cannot trace it"};
             return;
         }
+        ReferenceMaterial traced = referenceMaterial(m, settings);
+        traced.opacity = m.opacity;
+        traced.alpha = referenceAlpha(m.blend);
+        traced.alphaCutoff = m.alphaCutoff;
         out.meshes.push_back({.mesh = buildPrimitiveMesh(primitive->desc),
                               .world = transform.world,
-                              .material = referenceMaterial(m, settings),
+                              .material = traced,
                               .castShadows = render.castShadows});
     });
     if (!failed) return failed.error();

@@ -10,11 +10,13 @@
 
 namespace penumbra {
 
-// The live scene as the CPU reference renderer sees it: every drawn entity's primitive mesh
-// (rebuilt from its ScenePrimitive, as the scene loader built the GPU mesh) at its world matrix
-// with its scene-file material, the view's sun, point and spot lights, camera and the ambient
-// light of `settings`. An error names the first entity the reference cannot stand for (a mesh
-// not made from a primitive, a textured, blended or masked material).
+// The live scene as the CPU references see it: every drawn entity's mesh at its world matrix —
+// a scene file's primitive rebuilt from its ScenePrimitive (as the scene loader built the GPU
+// mesh) with its scene-file material (opacity, blend and mask included), or a glTF primitive
+// from its SceneModelPrimitive with the model's material and textures (the decoded images the
+// GPU got) — the view's sun, point and spot lights, camera and the ambient light of `settings`.
+// An error names the first entity the reference cannot stand for (a mesh made neither way, a
+// scene file's albedo texture).
 // The sun's colour where the scene is: through the atmosphere's transmittance under the physical
 // sky (as RenderContext lights it), unfiltered under the gradient.
 glm::vec3 sunColorAtGround(const SceneView& view, const RenderSettings& settings);

@@ -54,6 +54,9 @@ ReferenceRenderer::ReferenceRenderer(const ReferenceScene& scene)
         mMeshMaterials.push_back(mesh.material);
         const glm::dmat4 world(mesh.world);
         const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
+        const double handedness = glm::determinant(glm::dmat3(world)) < 0.0 ? -1.0 : 1.0;
+        const bool masked = mesh.material.alpha == ReferenceAlpha::Mask;
+        mMaskedCasters = mMaskedCasters || (masked && mesh.castShadows);
         const std::vector<Vertex>& vertices = mesh.mesh.vertices;
         const std::vector<uint32_t>& indices = mesh.mesh.indices;
         for (size_t i = 0; i + 2 < indices.size(); i += 3) {
@@ -67,12 +70,18 @@ ReferenceRenderer::ReferenceRenderer(const ReferenceScene& scene)
                 const Vertex& v = vertices[indices[i + k]];
                 *corners[k] = glm::vec3(world * glm::dvec4(v.position, 1.0));
                 info.normals[k] = glm::vec3(normalMatrix * glm::dvec3(v.normal));
+                info.uvs[k] = v.uv;
+                info.tangents[k] = glm::vec4(glm::vec3(glm::dmat3(world) * glm::dvec3(v.tangent)),
+                                             float(handedness * double(v.tangent.w)));
                 lo = glm::min(lo, *corners[k]);
                 hi = glm::max(hi, *corners[k]);
             }
             mTriangles.push_back(info);
             all.push_back(info.positions);
-            if (mesh.castShadows) casters.push_back(info.positions);
+            if (mesh.castShadows) {
+                casters.push_back(info.positions);
+                mCasterTriangles.push_back(uint32_t(mTriangles.size() - 1));
+            }
         }
     }
     for (const ReferenceSphere& s : mSpheres) {
@@ -91,35 +100,56 @@ ReferenceRenderer::ReferenceRenderer(const ReferenceScene& scene)
     for (const ReferenceMaterial& m : mMeshMaterials) addLobe(m);
     for (const ReferenceSphere& s : mSpheres) addLobe(s.material);
     for (const ReferencePlane& p : mPlanes) addLobe(p.material);
+    if (std::any_of(mMeshMaterials.begin(), mMeshMaterials.end(), [](const ReferenceMaterial& m) {
+            return m.model == MaterialModel::MetallicRoughness && m.metallicRoughnessTexture;
+        }))
+        mRoughnessTable = std::make_unique<MetallicRoughnessTable>(scene.energyCompensation);
     mAll = Bvh(std::move(all));
     mCasters = Bvh(std::move(casters));
 }
 
-bool ReferenceRenderer::closestSurface(const ReferenceRay& ray, float tMax, SurfaceHit& out) const {
+float ReferenceRenderer::opacityAt(const TriangleInfo& tri, float u, float v) const {
+    const ReferenceMaterial& m = mMeshMaterials[tri.mesh];
+    if (m.alpha == ReferenceAlpha::Opaque) return 1.0f;
+    const glm::vec2 uv = (1.0f - u - v) * tri.uvs[0] + u * tri.uvs[1] + v * tri.uvs[2];
+    return penumbra::opacityAt(m, uv);
+}
+
+bool ReferenceRenderer::closestSurface(const ReferenceRay& ray, float tMin, float tMax, SurfaceHit& out) const {
     enum class Kind { None, Mesh, Sphere, Plane };
     Kind kind = Kind::None;
     double best = tMax;
-    std::optional<BvhHit> meshHit = mAll.closestHit(ray, 0.0f, tMax);
+    // A masked point below its cutoff is not there: look again past it.
+    std::optional<BvhHit> meshHit = mAll.closestHit(ray, tMin, tMax);
+    for (int skipped = 0; meshHit && skipped < 256; ++skipped) {
+        const TriangleInfo& tri = mTriangles[meshHit->triangle];
+        const ReferenceMaterial& m = mMeshMaterials[tri.mesh];
+        if (m.alpha != ReferenceAlpha::Mask || !(opacityAt(tri, meshHit->u, meshHit->v) < m.alphaCutoff)) break;
+        meshHit = mAll.closestHit(ray, meshHit->t, tMax);
+    }
     if (meshHit) {
         kind = Kind::Mesh;
         best = meshHit->t;
     }
     size_t which = 0;
     for (size_t i = 0; i < mSpheres.size(); ++i) {
-        if (std::optional<double> t = intersectSphere(ray, mSpheres[i], 0.0, best)) {
+        if (std::optional<double> t = intersectSphere(ray, mSpheres[i], double(tMin), best)) {
             kind = Kind::Sphere;
             best = *t;
             which = i;
         }
     }
     for (size_t i = 0; i < mPlanes.size(); ++i) {
-        if (std::optional<double> t = intersectPlane(ray, mPlanes[i], 0.0, best)) {
+        if (std::optional<double> t = intersectPlane(ray, mPlanes[i], double(tMin), best)) {
             kind = Kind::Plane;
             best = *t;
             which = i;
         }
     }
     const glm::dvec3 o(ray.origin), d(ray.direction);
+    out.t = float(best);
+    out.point.reset();
+    out.lobe.reset();
     switch (kind) {
     case Kind::None: return false;
     case Kind::Mesh: {
@@ -133,6 +163,20 @@ bool ReferenceRenderer::closestSurface(const ReferenceRay& ray, float tMax, Surf
         const double len = glm::length(n);
         out.normal = len > 0.0 ? glm::vec3(n / len) : out.geometricNormal;
         out.material = &mMeshMaterials[tri.mesh];
+        if (hasTextures(*out.material) || out.material->emissiveColor != glm::vec3(0.0f) ||
+            out.material->alpha == ReferenceAlpha::Blend) {
+            const glm::vec2 uv(w * glm::dvec2(tri.uvs[0]) + u * glm::dvec2(tri.uvs[1]) + v * glm::dvec2(tri.uvs[2]));
+            const glm::vec4 tangent(w * glm::dvec4(tri.tangents[0]) + u * glm::dvec4(tri.tangents[1]) +
+                                    v * glm::dvec4(tri.tangents[2]));
+            out.point = evaluateMaterial(*out.material, uv, out.normal, tangent);
+            out.normal = out.point->normal;
+            const ReferenceMaterial& c = out.point->constants;
+            const auto stored = mLobes.find(out.material);
+            if (stored != mLobes.end())
+                out.lobe = out.material->metallicRoughnessTexture && mRoughnessTable
+                               ? mRoughnessTable->lobe(c.albedo, c.metallic, c.roughness)
+                               : stored->second.withBase(c.albedo, c.metallic);
+        }
         break;
     }
     case Kind::Sphere: {
@@ -166,7 +210,18 @@ bool ReferenceRenderer::occluded(const SurfaceHit& surface, glm::vec3 toLight, f
     const ReferenceRay ray{surface.position + side * surface.geometricNormal, toLight};
     const float tMax = std::isinf(distance) ? std::numeric_limits<float>::max() : distance - offset;
     if (!(tMax > 0.0f)) return false;
-    if (mCasters.anyHit(ray, 0.0f, tMax)) return true;
+    if (!mMaskedCasters) {
+        if (mCasters.anyHit(ray, 0.0f, tMax)) return true;
+    } else {
+        // Masked casters cast the shadow of what their cutoff leaves (as the engine's shadow pass).
+        std::optional<BvhHit> hit = mCasters.closestHit(ray, 0.0f, tMax);
+        for (int skipped = 0; hit && skipped < 256; ++skipped) {
+            const TriangleInfo& tri = mTriangles[mCasterTriangles[hit->triangle]];
+            const ReferenceMaterial& m = mMeshMaterials[tri.mesh];
+            if (m.alpha != ReferenceAlpha::Mask || !(opacityAt(tri, hit->u, hit->v) < m.alphaCutoff)) return true;
+            hit = mCasters.closestHit(ray, hit->t, tMax);
+        }
+    }
     for (const ReferenceSphere& s : mSpheres)
         if (s.castShadows && intersectSphere(ray, s, 0.0, tMax)) return true;
     for (const ReferencePlane& p : mPlanes)
@@ -176,14 +231,15 @@ bool ReferenceRenderer::occluded(const SurfaceHit& surface, glm::vec3 toLight, f
 
 glm::vec3 ReferenceRenderer::shade(const SurfaceHit& surface, glm::vec3 toViewer, bool sunLit, float offset,
                                    bool localShadows) const {
-    const ReferenceMaterial& m = *surface.material;
+    const ReferenceMaterial& m = surface.point ? surface.point->constants : *surface.material;
     const glm::vec3 n = surface.normal;
-    const auto lobe = mLobes.find(&m);
-    const MetallicRoughnessLobe* pbr = lobe == mLobes.end() ? nullptr : &lobe->second;
+    const auto lobe = mLobes.find(surface.material);
+    const MetallicRoughnessLobe* pbr = surface.lobe ? &*surface.lobe : lobe == mLobes.end() ? nullptr : &lobe->second;
     auto reflected = [&](glm::vec3 l) {
         return pbr ? pbr->direct(n, l, toViewer) : blinnPhongDirect(n, l, toViewer, m);
     };
-    glm::vec3 color = mAmbient * (pbr ? pbr->ambient(n, toViewer) : m.albedo) + m.albedo * m.emissive;
+    const glm::vec3 emission = surface.point ? surface.point->emission : m.albedo * m.emissive;
+    glm::vec3 color = mAmbient * (pbr ? pbr->ambient(n, toViewer) : m.albedo) + emission;
     if (sunLit) color += mSun.color * mSun.intensity * reflected(glm::normalize(mSun.toSun));
     auto addLocal = [&](glm::vec3 position, glm::vec3 radiance, float range, const SpotLight* spot) {
         const glm::vec3 toLight = position - surface.position;
@@ -209,7 +265,7 @@ ReferenceRenderer::Sample ReferenceRenderer::tracePixel(uint32_t x, uint32_t y, 
 
     Sample sample;
     SurfaceHit surface;
-    if (!closestSurface(ray, float(camera.farDistance), surface)) {
+    if (!closestSurface(ray, 0.0f, float(camera.farDistance), surface)) {
         if (wantColor && options.sky) sample.color = glm::vec4(options.sky(ray.direction), 0.0f);
         return sample;
     }
@@ -226,6 +282,33 @@ ReferenceRenderer::Sample ReferenceRenderer::tracePixel(uint32_t x, uint32_t y, 
         const glm::vec3 toViewer = glm::normalize(mCameraPosition - surface.position);
         sample.color = glm::vec4(shade(surface, toViewer, sample.lit, offset, options.localShadows), 1.0f);
     }
+    if (surface.material->alpha != ReferenceAlpha::Blend || !surface.point) return sample;
+
+    // Blended: over-composite the layers behind, front to back, as the GPU's blend does once.
+    glm::vec3 color(0.0f);
+    float litShare = 0.0f, remaining = 1.0f;
+    SurfaceHit layer = surface;
+    for (int k = 0; k < kMaxBlendLayers; ++k) {
+        const bool blended = layer.material->alpha == ReferenceAlpha::Blend && layer.point;
+        const float a = blended && k + 1 < kMaxBlendLayers ? std::clamp(layer.point->opacity, 0.0f, 1.0f) : 1.0f;
+        const bool lit = glm::dot(layer.normal, toSun) > 0.0f &&
+                         !occluded(layer, toSun, std::numeric_limits<float>::infinity(), offset);
+        if (wantColor) {
+            const glm::vec3 toViewer = glm::normalize(mCameraPosition - layer.position);
+            color += remaining * a * shade(layer, toViewer, lit, offset, options.localShadows);
+        }
+        litShare += remaining * a * (lit ? 1.0f : 0.0f);
+        remaining *= 1.0f - a;
+        if (!(remaining > 0.0f)) break;
+        SurfaceHit next;
+        if (!closestSurface(ray, layer.t, float(camera.farDistance), next)) {
+            if (wantColor && options.sky) color += remaining * options.sky(ray.direction);
+            break;
+        }
+        layer = std::move(next);
+    }
+    sample.lit = litShare >= 0.5f;
+    if (wantColor) sample.color = glm::vec4(color, 1.0f);
     return sample;
 }
 

@@ -2,6 +2,11 @@
 #pragma once
 // CPU ray-traced reference: one primary ray per pixel centre, Blinn-Phong with hard shadows from
 // shadow rays. Ground truth for the GPU passes, so it shares no shading code with shaders/.
+// Textured meshes are read as MaterialPoint.h says. Alpha as the engine draws it: a masked point
+// below its cutoff is not there for camera or shadow rays; a blended surface is composited once
+// over what the camera ray finds behind it (opacity x front + (1 - opacity) x behind, up to
+// kMaxBlendLayers layers) and casts an opaque shadow (the engine's shadow map does the same).
+#include "reference/MaterialPoint.h"
 #include "reference/MetallicRoughness.h"
 #include "penumbra/core/Image.h"
 #include "reference/Bvh.h"
@@ -12,6 +17,8 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
+#include <optional>
 #include <vector>
 
 namespace penumbra {
@@ -52,16 +59,23 @@ public:
     ReferenceAovs renderAovs(uint32_t width, uint32_t height, const ReferenceOptions& options = {}) const;
 
 private:
+    static constexpr int kMaxBlendLayers = 4;
     struct TriangleInfo {
         BvhTriangle positions; // world space
         glm::vec3 normals[3];  // world-space vertex normals, not normalised (as interpolated)
+        glm::vec2 uvs[3];
+        glm::vec4 tangents[3]; // world xyz, w handedness (flipped under a mirroring world)
         uint32_t mesh = 0;
     };
     struct SurfaceHit {
         glm::vec3 position{0.0f};
         glm::vec3 geometricNormal{0.0f}; // unit, front-face side
         glm::vec3 normal{0.0f};          // unit shading normal, toward the viewer's side
+        float t = 0.0f;
         const ReferenceMaterial* material = nullptr;
+        // A textured material at this point (constants, emission, its lobe); absent otherwise.
+        std::optional<MaterialPoint> point;
+        std::optional<MetallicRoughnessLobe> lobe;
     };
     struct Sample {
         bool hit = false;
@@ -74,12 +88,17 @@ private:
 
     Sample tracePixel(uint32_t x, uint32_t y, uint32_t width, uint32_t height, const ReferenceOptions& options,
                       bool wantColor) const;
-    bool closestSurface(const ReferenceRay& ray, float tMax, SurfaceHit& out) const;
+    bool closestSurface(const ReferenceRay& ray, float tMin, float tMax, SurfaceHit& out) const;
+    // The point's opacity, or 1 for analytic shapes and opaque materials.
+    float opacityAt(const TriangleInfo& tri, float u, float v) const;
     bool occluded(const SurfaceHit& surface, glm::vec3 toLight, float distance, float offset) const;
     glm::vec3 shade(const SurfaceHit& surface, glm::vec3 toViewer, bool sunLit, float offset, bool localShadows) const;
     float rayOffset(const ReferenceOptions& options) const { return options.rayOffsetScale * mSceneScale; }
 
     std::vector<TriangleInfo> mTriangles; // indexed by Bvh triangle index
+    std::vector<uint32_t> mCasterTriangles; // mCasters' triangle index -> mTriangles index
+    bool mMaskedCasters = false;            // some shadow caster has a masked material
+    std::unique_ptr<MetallicRoughnessTable> mRoughnessTable; // when some roughness is textured
     std::vector<ReferenceMaterial> mMeshMaterials;
     Bvh mAll;
     Bvh mCasters;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "penumbra/core/ModelData.h"
 #include "penumbra/core/ResourceHandles.h"
 #include "penumbra/core/SceneDescription.h"
 #include "penumbra/render/Material.h"
@@ -7,6 +8,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <cstdint>
+#include <memory>
 #include <string>
 
 namespace penumbra {
@@ -29,6 +32,17 @@ struct SceneMaterial {
 // The glTF model path the entity names (loaded or not).
 struct SceneModel {
     std::string path;
+};
+
+// The glTF primitive behind an entity's Render::mesh and Render::material (instantiateModel):
+// the decoded model itself, shared, so the CPU references read the very vertices and texture
+// images the GPU was given; meshes[mesh].primitives[primitive]; whether the GPU mesh was rewound
+// for a mirroring world transform.
+struct SceneModelPrimitive {
+    std::shared_ptr<const Model> model;
+    uint32_t mesh = 0;
+    uint32_t primitive = 0;
+    bool mirrored = false;
 };
 
 // Euler XYZ degrees as the user wrote them; valid only while Transform::rotation equals

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
-// The path tracer's textured and alpha-tested/blended materials against closed forms: the
+// The path tracer's (and ReferenceRenderer's) textured and alpha-tested/blended materials against closed forms: the
 // expected values (texel decoding, bilinear weights, which texels are cut out, the tilted
 // normal's cosine) are computed here from their definitions, not by the code under test.
 #include "reference/PathTracer.h"
 
 #include "reference/AnalyticScenes.h"
+#include "reference/ReferenceRenderer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -217,6 +218,42 @@ TEST(PathTracerMaterials, AlphaMaskedQuadPassesTheSunThroughItsCutOutTexelsOnly)
         const glm::dvec3 p = pixelOnPlane(scene, x, 0, kWidth, kHeight, 1.0);
         if (open[uint32_t(std::floor((p.x + 1.0) * 0.5 * kColumns))]) {
             EXPECT_EQ(visibility.at(x, 0).r, 1.0f) << x;
+        }
+    }
+}
+
+// ReferenceRenderer, the hard-sun reference, on the same two alpha scenes: the mask leaves the
+// same columns, and a blended quad of opacity 0.4 is composited once (0.6 of the plane, exactly).
+TEST(ReferenceRendererMaterials, MaskCutsTheSameTexelsAndBlendCompositesOneLayer) {
+    constexpr uint32_t kColumns = 8;
+    const bool open[kColumns] = {true, false, true, true, false, false, true, false};
+    std::vector<uint8_t> texels;
+    for (bool o : open) texels.insert(texels.end(), {255, 255, 255, uint8_t(o ? 0 : 255)});
+    for (bool blend : {false, true}) {
+        ReferenceScene scene;
+        scene.sun = {.toSun = {0, 1, 0}, .color = glm::vec3(1.0f), .intensity = 2.0f, .angularDiameterDeg = 0.0f};
+        ReferenceMaterial top = diffuse(glm::vec3(0.0f));
+        if (blend) {
+            top.alpha = ReferenceAlpha::Blend;
+            top.opacity = 0.4f;
+        } else {
+            top.alpha = ReferenceAlpha::Mask;
+            top.baseColorTexture = texture(kColumns, 1, texels, true);
+        }
+        scene.meshes.push_back({.mesh = quad(1.0f, 1.0f), .material = top, .castShadows = !blend});
+        scene.planes.push_back({0.0f, diffuse(glm::vec3(0.5f)), true});
+        setTopCamera(scene);
+        const ReferenceRenderer renderer(scene);
+        constexpr uint32_t kWidth = 32, kHeight = 4;
+        const ImageF image = renderer.render(kWidth, kHeight, {.threads = kThreads});
+        const ReferenceAovs aovs = renderer.renderAovs(kWidth, kHeight, {.threads = kThreads});
+        for (uint32_t x = 0; x < kWidth; ++x) {
+            const glm::dvec3 p = pixelOnPlane(scene, x, 1, kWidth, kHeight, 1.0);
+            const bool hole = open[uint32_t(std::floor((p.x + 1.0) * 0.5 * kColumns))];
+            const float want = blend ? 0.6f * 1.0f : hole ? 1.0f : 0.0f; // the lit plane is 0.5 x 2
+            EXPECT_NEAR(image.at(x, 1).r, want, 1e-6f) << x << (blend ? " blend" : " mask");
+            // Sunlit either way: the quad's own top, or the plane through the hole.
+            EXPECT_EQ(aovs.lit[size_t(kWidth) + x], 1) << x;
         }
     }
 }
