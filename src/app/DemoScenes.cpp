@@ -8,6 +8,8 @@
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/Primitives.h"
 #include "penumbra/render/RenderContext.h"
+#include "scene/PrimitiveMesh.h"
+#include "scene/SceneComponents.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
@@ -161,9 +163,15 @@ Status buildModels(SceneBuilder& b, LoadedScene& out, HierarchyContext& scene, R
         {"2CylinderEngine-glTF-Binary/2CylinderEngine.glb", {0.0f, 0.0f, 0.0f}},
         {"ClearCoat-glTF/ClearCoatTest.gltf", {5.0f, 0.0f, 0.0f}},
     };
-    PENUMBRA_TRY(plane, b.mesh(makePlane(30.0f, 16.0f, 2), "ground"));
-    PENUMBRA_TRY(ground, b.material("ground", {0.35f, 0.35f, 0.33f}, 0.1f, 16.0f));
-    b.object("Ground", *plane, *ground, {0, 0, 0});
+    // The ground as a scene file would describe it, so the CPU references can rebuild it.
+    const PrimitiveDescription groundShape{.kind = PrimitiveKind::Plane, .sizeX = 30.0f, .sizeZ = 16.0f, .subdivisions = 2};
+    const MaterialDescription groundLook{.name = "ground", .baseColor = {0.35f, 0.35f, 0.33f},
+                                         .roughness = roughnessFromShininess(16.0f), .specular = 0.1f, .shininess = 16.0f};
+    PENUMBRA_TRY(plane, b.mesh(buildPrimitiveMesh(groundShape), "ground"));
+    PENUMBRA_TRY(ground, b.material(groundLook.name, groundLook.baseColor, groundLook.specular, groundLook.shininess));
+    const Entity groundEntity = b.object("Ground", *plane, *ground, {0, 0, 0});
+    scene.add(groundEntity, ScenePrimitive{groundShape});
+    scene.add(groundEntity, SceneMaterial{groundLook, TextureHandle{}});
     for (const auto& [file, where] : models)
         if (auto placed = placeModel(dir + file, where, 1.5f, scene, render, log, out); !placed) return placed.error();
     out.focus = {0.0f, 1.5f, 0.0f};

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 // quality: one scene (--scene, default `default`) under shadow-map resolution x filter, each
-// priced by its GPU frame time and scored against the CPU reference renderer (shadow
-// misclassification, linear HDR PSNR over the pixels the scene covers). With --save-profile the
-// rows become this device's quality profile for the scene, from which quality.auto picks the
-// cheapest setting that meets the scene's budget. The shadow pass is rendered and timed every
-// frame (the price of a moving sun or moving casters; a static scene caches its map).
+// priced by its GPU frame time and scored twice: against the CPU reference renderer with the
+// engine's hard sun (shadow misclassification, linear HDR PSNR over the pixels the scene covers:
+// the profile's and the budgets' measures), and against the path-traced ground truth with the
+// disc sun of sun.angularDiameter (the same two measures plus the RMSE of the shadow term
+// against the disc's visible share, and the truth's own noise). Textured, masked and blended
+// glTF scenes (`models`) are traced too. With --save-profile the rows become this device's
+// quality profile for the scene, from which quality.auto picks the cheapest setting that meets
+// the scene's budget. The shadow pass is rendered and timed every frame (the price of a moving
+// sun or moving casters; a static scene caches its map).
 #include "app/QualityProfile.h"
 #include "bench/BenchContext.h"
 #include "bench/BenchScene.h"
@@ -13,14 +17,19 @@
 #include "bench/SceneReference.h"
 #include "penumbra/hierarchy/Components.h"
 #include "reference/ImageMetrics.h"
+#include "reference/PathTracer.h"
 #include "reference/ReferenceRenderer.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace penumbra {
 namespace {
 
 constexpr float kLitThreshold = 0.5f; // a filtered shadow factor at or above it counts as lit
+// The ground truth's samples: rays over the sun's disc per pixel, and paths per pixel.
+constexpr uint32_t kDiscSamples = 128, kDiscSamplesQuick = 32;
+constexpr uint32_t kTruthSpp = 32, kTruthSppQuick = 4;
 
 class QualityExperiment final : public Experiment {
 public:
@@ -58,11 +67,16 @@ public:
         const bool drawn = c.render().renderFrame(view, settings, {.hdr = true});
         settings.debugView = debugView;
         if (!drawn || hdr.rgba.empty()) return Error{"quality: the frame could not be rendered"};
-        const std::vector<uint8_t> gpuLit = metrics::litMask(c.render().capturedHdr(), kLitThreshold);
+        const ImageF gpuFactor = c.render().capturedHdr();
+        const std::vector<uint8_t> gpuLit = metrics::litMask(gpuFactor, kLitThreshold);
         if (Status s = updateReference(c, view); !s) return s;
         const metrics::PixelMask& mask = mAovs.hit;
         row.metrics = {{"misclassification", metrics::shadowMisclassification(mAovs.lit, gpuLit, mask)},
-                       {"psnr_hdr", metrics::psnr(hdr, mReferenceHdr, mPeak, mask)}};
+                       {"psnr_hdr", metrics::psnr(hdr, mReferenceHdr, mPeak, mask)},
+                       {"disc_misclassification", metrics::shadowMisclassification(mDiscLit, gpuLit, mTruthMask)},
+                       {"disc_soft_rmse", metrics::rmse(gpuFactor, mDiscVisibility, mTruthMask)},
+                       {"disc_psnr_hdr", metrics::psnr(hdr, mTruth.mean, mTruthPeak, mTruthMask)},
+                       {"disc_truth_noise_rms", mTruthNoise}};
         return {};
     }
     Status finish(BenchContext& c, const std::vector<BenchRow>& rows) override {
@@ -105,6 +119,29 @@ private:
         mReferenceHdr = mReference->render(c.width(), c.height());
         mAovs = mReference->renderAovs(c.width(), c.height());
         mPeak = metrics::brightestChannel(mReferenceHdr, mAovs.hit);
+
+        // The ground truth: the disc sun, the ambient light as a uniform sky, bounces.
+        scene->sun.angularDiameterDeg = c.settings().sun.angularDiameterDeg;
+        auto tracer = PathTracer::create(*scene);
+        if (!tracer) return Error{"quality: scene '" + mBench.loaded.name + "': " + tracer.error().message};
+        const bool quick = c.options().quick;
+        const PathTracerOptions options{.width = c.width(), .height = c.height(),
+                                        .samplesPerPixel = quick ? kTruthSppQuick : kTruthSpp};
+        mDiscVisibility = (*tracer)->sunVisibility(options, quick ? kDiscSamplesQuick : kDiscSamples);
+        mDiscLit = metrics::litMask(mDiscVisibility, kLitThreshold);
+        mTruth = (*tracer)->render(options);
+        // Pixels where the truth's camera rays all hit (the engine's sky is not part of it).
+        mTruthMask.assign(size_t(c.width()) * c.height(), 0);
+        double noise = 0.0;
+        size_t count = 0;
+        for (size_t i = 0; i < mTruthMask.size(); ++i) {
+            if (!(mTruth.mean.rgba[i * 4 + 3] > 0.999f) || !mAovs.hit[i]) continue;
+            mTruthMask[i] = 1;
+            noise += double(mTruth.standardError.rgba[i * 4 + 3]) * mTruth.standardError.rgba[i * 4 + 3];
+            ++count;
+        }
+        mTruthNoise = count ? std::sqrt(noise / double(count)) : 0.0;
+        mTruthPeak = metrics::brightestChannel(mTruth.mean, mTruthMask);
         return {};
     }
 
@@ -113,6 +150,12 @@ private:
     ImageF mReferenceHdr;
     ReferenceAovs mAovs;
     double mPeak = 1.0;
+    ImageF mDiscVisibility;          // the disc sun's visible share per pixel
+    std::vector<uint8_t> mDiscLit;   // visibility >= kLitThreshold
+    PathTracedImage mTruth;
+    metrics::PixelMask mTruthMask;
+    double mTruthPeak = 1.0;
+    double mTruthNoise = 0.0;        // RMS standard error of the truth's luminance over the mask
 };
 
 } // namespace
