@@ -178,6 +178,9 @@ Status buildModels(SceneBuilder& b, LoadedScene& out, HierarchyContext& scene, R
     out.distance = 16.0f;
     out.yawDeg = 15.0f;
     out.pitchDeg = -18.0f;
+    // quality.auto's budget against the hard-sun reference (docs/accuracy.md): the models are
+    // small in the view, so their shadows are a few pixels wide and need a finer map than `default`.
+    out.quality = QualityBudget{.maxShadowMisclassification = 0.002f, .minPsnrDb = 41.0f};
     return {};
 }
 

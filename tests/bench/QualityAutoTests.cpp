@@ -106,11 +106,23 @@ TEST_P(QualityAuto, PicksCheaperSettingsThatMeetTheScenesBudget) {
     ASSERT_NE(profile, nullptr);
     EXPECT_EQ(profile->choices.size(), 4u);
 
+    // The budget as the app reads it: a scene file's, or a built-in scene's own.
+    std::optional<QualityBudget> stated;
+    const std::string path = std::string(PENUMBRA_RESOURCE_DIR) + "/scenes/" + sceneName + ".json";
+    if (std::filesystem::exists(path)) {
+        auto file = loadSceneFile(path);
+        ASSERT_TRUE(file.ok()) << file.error().message;
+        stated = file->quality;
+    } else {
+        HierarchyContext built;
+        auto loaded = buildDemoScene(sceneName, built, **render);
+        ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+        stated = loaded->quality;
+        releaseScene(*loaded, built, **render);
+    }
     render->reset();
-    auto file = loadSceneFile(std::string(PENUMBRA_RESOURCE_DIR) + "/scenes/" + sceneName + ".json");
-    ASSERT_TRUE(file.ok()) << file.error().message;
-    ASSERT_TRUE(file->quality.has_value()) << "the demo scene states no budget";
-    const QualityBudget budget = *file->quality;
+    ASSERT_TRUE(stated.has_value()) << "the demo scene states no budget";
+    const QualityBudget budget = *stated;
 
     const auto choice = cheapestWithin(*profile, budget);
     ASSERT_TRUE(choice.has_value()) << "nothing measured meets the budget";
@@ -135,7 +147,7 @@ TEST_P(QualityAuto, PicksCheaperSettingsThatMeetTheScenesBudget) {
     std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(DemoScenes, QualityAuto, ::testing::Values("default", "terrain"));
+INSTANTIATE_TEST_SUITE_P(DemoScenes, QualityAuto, ::testing::Values("default", "terrain", "models"));
 
 TEST(QualityProfileFile, RoundTripsAndRefusesNewerVersions) {
     const SceneQualityProfile p{.device = "llvmpipe",
