@@ -71,7 +71,7 @@ set_target_properties(penumbra-headless PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PR
 # CPU reference renderer and image metrics: the ground truth GPU output is measured against.
 add_library(penumbra_reference STATIC reference/Bvh.cpp reference/ReferenceRenderer.cpp reference/ImageMetrics.cpp
   reference/EmbreeScene.cpp reference/Brdf.cpp reference/MetallicRoughness.cpp reference/PathTracer.cpp
-  reference/ExrWriter.cpp reference/ReferenceCache.cpp reference/AtmosphereReference.cpp
+  reference/ExrWriter.cpp reference/ReferenceCache.cpp reference/EnvironmentMap.cpp reference/AtmosphereEnvironment.cpp reference/AtmosphereReference.cpp
   reference/AtmosphereMonteCarlo.cpp reference/IblReference.cpp)
 target_include_directories(penumbra_reference PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penumbra_reference PUBLIC penumbra_core Threads::Threads

@@ -73,7 +73,7 @@ penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference OpenEXR:
   reference/ExrWriterTests.cpp
   reference/BrdfTests.cpp
   reference/MetallicRoughnessTests.cpp
-  reference/ReferenceCacheTests.cpp
+  reference/ReferenceCacheTests.cpp reference/EnvironmentMapTests.cpp
   reference/AtmosphereReferenceTests.cpp reference/AtmosphereMonteCarloTests.cpp reference/IblReferenceTests.cpp
 )
 # Not a test: times the path tracer on a copy of the default scene (see the file's header).

@@ -110,7 +110,12 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
         ++c.rays;
         const std::optional<SurfaceHit> hit = mScene->intersect(ray, 0.0f, tMax);
         if (!hit) {
-            radiance += throughput * (options.sky ? options.sky(ray.direction) : mAmbient);
+            if (const EnvironmentMap* environment = options.environment.get()) {
+                const float weight = fromCamera ? 1.0f : powerHeuristic(previousPdf, environment->pdf(ray.direction));
+                radiance += throughput * weight * environment->radiance(ray.direction);
+            } else {
+                radiance += throughput * (options.sky ? options.sky(ray.direction) : mAmbient);
+            }
             const glm::vec3 d = ray.direction - mToSun;
             if (sunPdf > 0.0f && 0.5f * glm::dot(d, d) <= mSunOneMinusCos) {
                 const float weight = fromCamera ? 1.0f : powerHeuristic(previousPdf, sunPdf);
@@ -138,7 +143,7 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
         const auto& lobes = mLobes[size_t(hit->kind)];
         const Brdf brdf(material, hit->object < lobes.size() && lobes[hit->object] ? &*lobes[hit->object] : nullptr);
 
-        // Next-event estimation: the sun, then every point and spot light.
+        // Next-event estimation: the sun, the environment, then every point and spot light.
         if (sunPdf > 0.0f) {
             const glm::vec3 wi = glm::normalize(Frame(mToSun).toWorld(sampleUniformCone(c.rng.next2(), mSunOneMinusCos)));
             const float cosine = glm::dot(n, wi);
@@ -155,6 +160,17 @@ glm::vec3 PathTracer::tracePath(Context& c, uint32_t x, uint32_t y, bool& camera
                 const glm::vec3 f = brdf.eval(n, wo, mToSun);
                 if (f != glm::vec3(0.0f) && visible(*hit, ng, mToSun, kInfinity))
                     radiance += throughput * f * mSunRadiance * (kPi * cosine);
+            }
+        }
+        if (const EnvironmentMap* environment = options.environment.get()) {
+            const EnvironmentSample sky = environment->sample(c.rng.next2());
+            const float cosine = glm::dot(n, sky.direction);
+            if (sky.pdf > 0.0f && cosine > 0.0f && glm::dot(ng, sky.direction) > 0.0f && sky.radiance != glm::vec3(0.0f)) {
+                const glm::vec3 f = brdf.eval(n, wo, sky.direction);
+                if (f != glm::vec3(0.0f) && visible(*hit, ng, sky.direction, kInfinity)) {
+                    const float weight = powerHeuristic(sky.pdf, brdf.pdf(n, wo, sky.direction));
+                    radiance += throughput * f * sky.radiance * (cosine * weight / sky.pdf);
+                }
             }
         }
         auto addLocal = [&](glm::vec3 position, glm::vec3 color, float range, const SpotLight* spot) {

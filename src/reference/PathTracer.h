@@ -8,12 +8,15 @@
 // pi * color * intensity; point and spot lights likewise deliver pi * color * intensity *
 // attenuation (ReferenceScene.h) on a surface facing them. A sun of angular diameter theta is a
 // disc of uniform radiance color * intensity / sin^2(theta / 2), the same irradiance at normal
-// incidence. The sky (options.sky, else the constant scene.ambient) is radiance from every
-// direction not blocked by geometry; a diffuse surface under it alone has radiance a * sky.
+// incidence. The sky (options.environment, else options.sky, else the constant scene.ambient) is
+// radiance from every direction not blocked by geometry; a diffuse surface under it alone has
+// radiance a * sky. Only the environment map is importance sampled (next-event estimation with
+// MIS against BRDF sampling); the other two are found by BRDF sampling alone.
 #include "penumbra/core/Image.h"
 #include "penumbra/core/Result.h"
 #include "reference/MetallicRoughness.h"
 #include "reference/EmbreeScene.h"
+#include "reference/EnvironmentMap.h"
 #include "reference/ReferenceScene.h"
 
 #include <glm/glm.hpp>
@@ -36,6 +39,9 @@ struct PathTracerOptions {
     bool jitter = true; // box-filtered pixel area; false: every sample through the pixel centre
     // Sky radiance by unit direction, called from every thread at once; empty: scene.ambient.
     std::function<glm::vec3(glm::vec3 direction)> sky;
+    // Set: the sky as an importance-sampled environment light (replaces sky and scene.ambient).
+    // It must not hold the sun's disc, which stays the scene's sun light.
+    std::shared_ptr<const EnvironmentMap> environment;
     // Secondary ray origins move this far off the surface along the geometric normal, in units
     // of the scene's size.
     float rayOffsetScale = 1e-5f;

@@ -111,6 +111,7 @@ uint64_t ReferenceCache::key(const ReferenceScene& scene, const PathTracerOption
     h.add(options.rayOffsetScale);
     h.add(bool(options.sky));
     h.add(skyKey);
+    h.add(options.environment ? options.environment->hash() : uint64_t(0));
     return h.value();
 }
 

@@ -3,8 +3,8 @@
 // Path-traced references kept on disk so benches trace each one once. A reference is found by a
 // hash of everything that decides its pixels: the scene (geometry, materials, lights, camera),
 // the image size, samples per pixel, depth, roulette, seed, jitter, ray offset, a caller-given
-// key for the sky function (which cannot be hashed) and the tracer's format version. Thread
-// count and tile size are left out: they do not change the image.
+// key for the sky function (which cannot be hashed), the environment map's hash and the tracer's
+// format version. Thread count and tile size are left out: they do not change the image.
 #include "penumbra/core/Result.h"
 #include "reference/PathTracer.h"
 #include "reference/ReferenceScene.h"
