@@ -79,6 +79,9 @@ penumbra_add_test(NAME penumbra_reference_tests LIBS penumbra_reference OpenEXR:
 # Not a test: times the path tracer on a copy of the default scene (see the file's header).
 add_executable(penumbra_pathtracer_bench reference/PathTracerBench.cpp)
 target_link_libraries(penumbra_pathtracer_bench PRIVATE penumbra_reference penumbra_warnings)
+# Not a test: the physical sky table's error against its size and cost (docs/path-tracer.md).
+add_executable(penumbra_skytable_bench reference/SkyTableBench.cpp)
+target_link_libraries(penumbra_skytable_bench PRIVATE penumbra_reference penumbra_warnings)
 
 include(${CMAKE_CURRENT_LIST_DIR}/GpuTests.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/fuzz/Replay.cmake)

@@ -7,9 +7,11 @@
 
 namespace penumbra {
 
-Result<BenchScene> loadBenchScene(BenchContext& c) {
+Result<BenchScene> loadBenchScene(BenchContext& c) { return loadBenchScene(c, c.options().scene); }
+
+Result<BenchScene> loadBenchScene(BenchContext& c, const std::string& scene) {
     SceneSource source;
-    auto loaded = loadScene(c.options().scene, c.scene(), c.render(), c.registry(), c.log(), source);
+    auto loaded = loadScene(scene, c.scene(), c.render(), c.registry(), c.log(), source);
     if (!loaded) return loaded.error();
     BenchScene out;
     out.loaded = std::move(*loaded);

@@ -15,6 +15,8 @@ struct BenchScene {
     std::vector<std::pair<std::string, std::string>> settings; // the scene's own parameter settings
 };
 Result<BenchScene> loadBenchScene(BenchContext& c);
+// The same for a named scene instead of --scene.
+Result<BenchScene> loadBenchScene(BenchContext& c, const std::string& scene);
 // Applies the scene's settings a case does not set itself, and aims the sun from them.
 void applySceneSettings(BenchContext& c, const BenchScene& scene);
 

@@ -17,6 +17,7 @@ std::unique_ptr<Experiment> makeQualityExperiment();
 std::unique_ptr<Experiment> makeFloorExperiment();
 std::unique_ptr<Experiment> makeContentExperiment();
 std::unique_ptr<Experiment> makeReferenceExperiment();
+std::unique_ptr<Experiment> makeAmbientExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -34,6 +35,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeFloorExperiment());
     out.push_back(makeContentExperiment());
     out.push_back(makeReferenceExperiment());
+    out.push_back(makeAmbientExperiment());
     return out;
 }
 

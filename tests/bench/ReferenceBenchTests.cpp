@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // `--bench reference` end to end on lavapipe: the default scene is traced, scored and written
 // (EXR with the standard error, the reference PNG and the side-by-side comparison), and the
-// scores say what they should: the engine's constant ambient misses the ground's bounce light,
-// so it is measurably off the ground truth, and more samples lower the reference's own noise
-// as 1/sqrt(N).
+// scores say what they should: the truth is lit by the scene's physical sky (as the engine's IBL
+// is), but the engine has no bounce light, so it is measurably off the ground truth; the sky's
+// pixels are scored and close (both from the same atmosphere); and more samples lower the
+// reference's own noise as 1/sqrt(N).
 #include "bench/BenchRunner.h"
 
 #include <gtest/gtest.h>
@@ -52,8 +53,11 @@ TEST(ReferenceBench, TracesScoresAndWritesTheDefaultScene) {
         EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/" + f)) << f;
     const auto row = lastRow(dir + "/reference.csv");
     ASSERT_TRUE(row.count("rmse_hdr") && row.count("reference_noise_rms")) << "metrics missing from the CSV";
-    EXPECT_GT(row.at("rmse_hdr"), 0.02) << "constant ambient without bounce light cannot match the ground truth";
-    EXPECT_LT(row.at("rmse_hdr"), 0.5) << "the engine and its reference disagree beyond any lighting model";
+    EXPECT_GT(row.at("rmse_surfaces"), 0.02) << "image-based light without bounce light cannot match the ground truth";
+    EXPECT_LT(row.at("rmse_surfaces"), 0.5) << "the engine and its reference disagree beyond any lighting model";
+    ASSERT_TRUE(row.count("sky_share") && row.count("rmse_sky")) << "sky metrics missing from the CSV";
+    EXPECT_GT(row.at("sky_share"), 0.0) << "the default view shows some sky, and it is scored";
+    EXPECT_LT(row.at("rmse_sky"), row.at("rmse_surfaces")) << "the GPU sky and the CPU atmosphere disagree";
     const double noise8 = row.at("reference_noise_rms");
 
     options.outDir = dir + "/more";

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 // reference: one scene (--scene) as the engine draws it and as the path tracer says it should
-// look (disc sun of sun.angularDiameter, the ambient light as a uniform sky, bounces) -> the
-// error of the engine's HDR image against that ground truth, the reference's own noise, and
-// PNGs to look at: engine | reference | error heat map side by side, plus the reference as EXR
-// with its per-pixel standard error.
+// look (disc sun of sun.angularDiameter, bounces, and the scene's sky as an importance-sampled
+// environment light: SkyEnvironment; with sky.enabled=false the ambient light as a uniform sky)
+// -> the error of the engine's HDR image against that ground truth (the sky's pixels included
+// when the sky is drawn), the reference's own noise, and PNGs to look at: engine | reference |
+// error heat map side by side, plus the reference as EXR with its per-pixel standard error.
 #include "bench/BenchContext.h"
 #include "bench/BenchScene.h"
 #include "bench/Experiment.h"
 #include "bench/SceneReference.h"
+#include "bench/SkyEnvironment.h"
 #include "penumbra/hierarchy/Components.h"
 #include "reference/ExrWriter.h"
 #include "reference/ImageMetrics.h"
@@ -88,8 +90,11 @@ public:
     Status run(BenchContext& c, BenchRow& row) override {
         applySceneSettings(c, mBench);
         RenderSettings& settings = c.settings();
-        // The path tracer's environment is the constant ambient, not the sky's image.
-        settings.ibl.enabled = false;
+        // With the sky drawn, the truth is lit by that sky and the engine runs as configured (by
+        // default PBR + physical sky + IBL). Without it, the truth's sky is the constant ambient,
+        // which is what the engine lights with only when IBL is off.
+        const bool skyLight = settings.sky.enabled;
+        if (!skyLight) settings.ibl.enabled = false;
         const SceneView view = c.measure(mBench.loaded.camera, row, {.display = true, .hdr = true});
         const ImageF engine = c.render().capturedHdr();
         auto scene = referenceSceneOf(c.scene(), view, settings);
@@ -100,15 +105,24 @@ public:
         PathTracerOptions options{.width = c.width(), .height = c.height(),
                                   .samplesPerPixel = uint32_t(std::stoul(c.caseValue("x.spp", "64")))};
         const auto t0 = std::chrono::steady_clock::now();
+        if (skyLight) {
+            auto sky = skyEnvironment(view, settings, c.options().quick ? quickSkyEnvironmentOptions() : SkyEnvironmentOptions{});
+            if (!sky) return Error{"reference: " + sky.error().message};
+            options.environment = *sky;
+        }
+        const auto t1 = std::chrono::steady_clock::now();
         const PathTracedImage truth = (*tracer)->render(options);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
 
-        // Pixels where both show a surface (the engine's sky gradient is not part of the reference).
-        metrics::PixelMask mask(size_t(c.width()) * c.height(), 0);
+        // Scored: every pixel when the reference draws the sky the engine draws; else the pixels
+        // where both show a surface. Surfaces and sky are also scored apart.
+        metrics::PixelMask mask(size_t(c.width()) * c.height(), 0), surfaces = mask, skyPixels = mask;
         double noise = 0.0;
         size_t count = 0;
         for (size_t i = 0; i < mask.size(); ++i) {
-            mask[i] = truth.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+            surfaces[i] = truth.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+            skyPixels[i] = skyLight && truth.mean.rgba[i * 4 + 3] == 0.0f ? 1 : 0;
+            mask[i] = skyLight || surfaces[i] ? 1 : 0;
             if (!mask[i]) continue;
             const float se = truth.standardError.rgba[i * 4 + 3];
             noise += double(se) * se;
@@ -116,6 +130,7 @@ public:
         }
         if (count == 0) return Error{"reference: no pixel shows a surface"};
         const double rmsNoise = std::sqrt(noise / double(count));
+        const size_t skyCount = size_t(std::count(skyPixels.begin(), skyPixels.end(), uint8_t(1)));
         const double rmse = metrics::rmse(engine, truth.mean, mask);
         const double peak = metrics::brightestChannel(truth.mean, mask);
         row.metrics = {{"rmse_hdr", rmse},
@@ -125,7 +140,12 @@ public:
                        // The rule: a reference scores an image only while its noise is under a
                        // tenth of the error it measures (noise adds in quadrature: < 0.5 %).
                        {"noise_over_error", rmse > 0.0 ? rmsNoise / rmse : 0.0},
+                       {"rmse_surfaces", metrics::rmse(engine, truth.mean, surfaces)},
+                       // 0 (and sky_share 0) when no pixel shows the sky, or the sky is not scored.
+                       {"rmse_sky", skyCount ? metrics::rmse(engine, truth.mean, skyPixels) : 0.0},
+                       {"sky_share", double(skyCount) / double(mask.size())},
                        {"trace_s", seconds},
+                       {"sky_table_s", std::chrono::duration<double>(t1 - t0).count()},
                        {"mrays_per_s", double(truth.rays) * 1e-6 / std::max(seconds, 1e-9)}};
         const std::string base = c.options().outDir + "/reference-" + sceneFileName(c.options().scene);
         if (Status s = writeExr(base + ".exr", truth.mean, &truth.standardError); !s) return s;
