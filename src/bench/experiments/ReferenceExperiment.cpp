@@ -117,14 +117,18 @@ public:
         // Scored: every pixel when the reference draws the sky the engine draws; else the pixels
         // where both show a surface. Surfaces and sky are also scored apart.
         metrics::PixelMask mask(size_t(c.width()) * c.height(), 0), surfaces = mask, skyPixels = mask;
-        double noise = 0.0;
-        size_t count = 0;
+        double noise = 0.0, surfaceNoise = 0.0;
+        size_t count = 0, surfaceCount = 0;
         for (size_t i = 0; i < mask.size(); ++i) {
             surfaces[i] = truth.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
             skyPixels[i] = skyLight && truth.mean.rgba[i * 4 + 3] == 0.0f ? 1 : 0;
             mask[i] = skyLight || surfaces[i] ? 1 : 0;
             if (!mask[i]) continue;
             const float se = truth.standardError.rgba[i * 4 + 3];
+            if (surfaces[i]) {
+                surfaceNoise += double(se) * se;
+                ++surfaceCount;
+            }
             noise += double(se) * se;
             ++count;
         }
@@ -141,6 +145,7 @@ public:
                        // tenth of the error it measures (noise adds in quadrature: < 0.5 %).
                        {"noise_over_error", rmse > 0.0 ? rmsNoise / rmse : 0.0},
                        {"rmse_surfaces", metrics::rmse(engine, truth.mean, surfaces)},
+                       {"reference_noise_surfaces", surfaceCount ? std::sqrt(surfaceNoise / double(surfaceCount)) : 0.0},
                        // 0 (and sky_share 0) when no pixel shows the sky, or the sky is not scored.
                        {"rmse_sky", skyCount ? metrics::rmse(engine, truth.mean, skyPixels) : 0.0},
                        {"sky_share", double(skyCount) / double(mask.size())},
