@@ -2,6 +2,7 @@
 #include "app/ReferencePreview.h"
 
 #include "bench/SceneReference.h"
+#include "bench/SkyEnvironment.h"
 #include "reference/ErrorHeatMap.h"
 
 #include <algorithm>
@@ -82,12 +83,24 @@ void ReferencePreview::afterFrame(RenderContext& render, HierarchyContext& scene
     reference->sun.angularDiameterDeg = settings.sun.angularDiameterDeg;
     // One core stays with the UI and the renderer.
     const uint32_t threads = std::max(1u, std::thread::hardware_concurrency() - 1);
-    mTrace.start(std::move(*reference), {.width = width, .height = height, .threads = threads}, samples);
+    // Lit by the sky the engine draws, as `--bench reference` does; its table is built on the
+    // trace's thread (seconds the first time, then from the cache).
+    ReferenceTrace::Prepare prepare;
+    if (settings.sky.enabled)
+        prepare = [view, settings](PathTracerOptions& options) -> Status {
+            auto sky = skyEnvironment(view, settings);
+            if (!sky) return sky.error();
+            options.environment = *sky;
+            return {};
+        };
+    mTrace.start(std::move(*reference), {.width = width, .height = height, .threads = threads}, samples,
+                 std::move(prepare));
     mViewProj = viewProj;
     mWidth = width;
     mHeight = height;
     mStale = false;
     mTraced = true;
+    mSkyLit = settings.sky.enabled;
 }
 
 void ReferencePreview::reset(RenderContext& render) {
@@ -110,10 +123,12 @@ Image8 ReferencePreview::errorMap() const {
     const PathTracedImage truth = mTrace.image();
     const ImageF& engine = mEngine;
     if (truth.mean.rgba.empty() || engine.width != truth.mean.width || engine.height != truth.mean.height) return {};
-    // Pixels where both show a surface (the reference does not draw the sky).
-    metrics::PixelMask mask(size_t(engine.width) * engine.height, 0);
-    for (size_t i = 0; i < mask.size(); ++i)
-        mask[i] = truth.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+    // Every pixel when the truth is lit by (and shows) the engine's sky; else where both show a
+    // surface, since the truth's uniform sky is not the engine's.
+    metrics::PixelMask mask(size_t(engine.width) * engine.height, 1);
+    if (!mSkyLit)
+        for (size_t i = 0; i < mask.size(); ++i)
+            mask[i] = truth.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
     return errorHeatMap(engine, truth.mean, mask);
 }
 

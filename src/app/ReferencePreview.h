@@ -49,6 +49,7 @@ private:
     uint32_t mWidth = 0, mHeight = 0;
     bool mStale = false;
     bool mTraced = false;
+    bool mSkyLit = false; // the truth is lit by the engine's sky (and draws it)
     std::string mError; // why the last start failed
     std::optional<uint32_t> mPendingStart; // samples of a trace to start after this frame
     // What setHdrOverride() holds now: the display and the trace version it came from.

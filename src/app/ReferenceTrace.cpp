@@ -15,7 +15,7 @@ uint32_t ReferenceTrace::batchSamples(uint32_t index, uint32_t done, uint32_t ta
     return std::min(index == 0 ? 2u : 4u, target - done);
 }
 
-void ReferenceTrace::start(ReferenceScene scene, PathTracerOptions options, uint32_t targetSamples) {
+void ReferenceTrace::start(ReferenceScene scene, PathTracerOptions options, uint32_t targetSamples, Prepare prepare) {
     cancel();
     {
         std::lock_guard lock(mMutex);
@@ -24,7 +24,7 @@ void ReferenceTrace::start(ReferenceScene scene, PathTracerOptions options, uint
         mVersion++;
     }
     mCancel = false;
-    mThread = std::thread(&ReferenceTrace::run, this, std::move(scene), options, targetSamples);
+    mThread = std::thread(&ReferenceTrace::run, this, std::move(scene), options, targetSamples, std::move(prepare));
 }
 
 void ReferenceTrace::cancel() {
@@ -57,16 +57,18 @@ PathTracedImage ReferenceTrace::image() const {
     return mImage;
 }
 
-void ReferenceTrace::run(ReferenceScene scene, PathTracerOptions options, uint32_t target) {
+void ReferenceTrace::run(ReferenceScene scene, PathTracerOptions options, uint32_t target, Prepare prepare) {
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-    auto tracer = PathTracer::create(scene, options.threads);
-    if (!tracer) {
+    auto fail = [&](const std::string& message) {
         std::lock_guard lock(mMutex);
-        mProgress.error = tracer.error().message;
+        mProgress.error = message;
         mProgress.running = false;
-        return;
-    }
+    };
+    if (prepare)
+        if (Status s = prepare(options); !s) return fail(s.error().message);
+    auto tracer = PathTracer::create(scene, options.threads);
+    if (!tracer) return fail(tracer.error().message);
     const size_t pixels = size_t(options.width) * options.height;
     // Running sums: samples x mean, and samples^2 x variance of the batch mean, per channel.
     std::vector<double> sum(pixels * 4, 0.0), var(pixels * 4, 0.0);

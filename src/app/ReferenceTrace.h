@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -22,9 +23,12 @@ public:
     ReferenceTrace(const ReferenceTrace&) = delete;
     ReferenceTrace& operator=(const ReferenceTrace&) = delete;
 
+    // Runs on the trace's thread before the first batch (e.g. building the sky's table, seconds);
+    // a failure ends the trace with its message.
+    using Prepare = std::function<Status(PathTracerOptions& options)>;
     // Starts tracing (a trace under way is cancelled first). `options.samplesPerPixel` is ignored:
     // the batches add up to `targetSamples`.
-    void start(ReferenceScene scene, PathTracerOptions options, uint32_t targetSamples);
+    void start(ReferenceScene scene, PathTracerOptions options, uint32_t targetSamples, Prepare prepare = {});
     // Stops after the batch under way (what was accumulated stays) and waits for the thread.
     void cancel();
     // Cancels and forgets the image.
@@ -40,7 +44,7 @@ public:
     static uint32_t batchSamples(uint32_t index, uint32_t done, uint32_t target);
 
 private:
-    void run(ReferenceScene scene, PathTracerOptions options, uint32_t target);
+    void run(ReferenceScene scene, PathTracerOptions options, uint32_t target, Prepare prepare);
 
     mutable std::mutex mMutex;
     std::thread mThread;

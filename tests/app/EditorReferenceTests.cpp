@@ -98,8 +98,10 @@ protected:
 };
 
 TEST_F(ReferenceWindowTest, TracesBesideTheFramesAndShowsTheReferenceAndTheErrorMap) {
-    // The reference lights with the constant ambient, as the engine does without IBL.
+    // Without the sky the truth lights with the constant ambient, as the engine does without IBL
+    // (the sky-lit truth's table is docs/path-tracer.md's, seconds to build).
     ASSERT_TRUE(mRegistry.set("ibl.enabled", "false"));
+    ASSERT_TRUE(mRegistry.set("sky.enabled", "false"));
     ASSERT_NO_FATAL_FAILURE(frame());
     mEditor->script().traceReference(8);
     ASSERT_NO_FATAL_FAILURE(frame());
