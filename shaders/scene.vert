@@ -2,13 +2,13 @@
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 #include "shadow_coord.glsl"
+#include "instance.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
 
-layout(push_constant) uniform Push { DrawPush draw; };
 
 layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
@@ -18,8 +18,9 @@ layout(location = 3) out vec4 outTangent; // xyz world tangent, w handedness (re
 layout(location = 4) out vec3 outShadowCoord;
 
 void main() {
-    vec4 world = draw.model * vec4(inPosition, 1.0);
-    mat3 linear = mat3(draw.model);
+    mat4 model = instanceModel();
+    vec4 world = model * vec4(inPosition, 1.0);
+    mat3 linear = mat3(model);
     outWorldPos = world.xyz;
     outNormal = transpose(inverse(linear)) * inNormal;
     outUv = inUv;

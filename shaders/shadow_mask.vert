@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "instance.glsl"
 
 // Shadow casters with a masked material: their texture coordinates go on to the alpha test.
 // Every attribute of the full vertex layout is declared: the pipeline binds them all.
@@ -8,10 +9,9 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
-layout(push_constant) uniform Push { DrawPush draw; };
 layout(location = 0) out vec2 outUv;
 
 void main() {
     outUv = inUv;
-    gl_Position = frame.lightViewProj * (draw.model * vec4(inPosition, 1.0));
+    gl_Position = frame.lightViewProj * (instanceModel() * vec4(inPosition, 1.0));
 }

@@ -27,7 +27,9 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/SceneTargets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/FloorProbe.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/DrawBatches.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/Frustum.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/ShadowReach.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ImGuiOverlay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderCompiler.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/CompilerProcess.cpp

@@ -11,6 +11,8 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/MaterialMapTests.cpp
   render/FloorProbeTests.cpp
   render/FrustumCullingTests.cpp
+  render/InstancingTests.cpp
+  render/CasterCullingTests.cpp
   render/PbrTests.cpp
   render/AtmosphereTests.cpp
   render/IblTests.cpp

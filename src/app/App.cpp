@@ -296,6 +296,10 @@ void App::reportTimings() const {
         std::printf(" (lists of %u, most lights in one cell %u, %u cells overflowed)", s.lightListCapacity,
                     s.lightMaxPerCell, s.lightOverflowCells);
     std::printf("\n");
+    for (PassId p : {PassId::Shadow, PassId::Prepass, PassId::Scene}) {
+        const PassDraws& d = s.passDraws[size_t(p)];
+        std::printf("  draws %-8s (last frame) %u items in %u calls, %u culled\n", passName(p), d.items, d.calls, d.culled);
+    }
     std::printf("  shadow map rendered in %llu of %zu frames (static shadows are cached; --set shadow.cache=false)\n",
                 static_cast<unsigned long long>(mRender->stats().shadowRenders), mCpuMs.size());
     std::printf("  device memory %.1f MiB used, %.1f MiB reserved; shaders: %llu from cache, %llu compiled\n",

@@ -41,6 +41,16 @@ void EditorStats::draw(const EditorRect& rect, const UiFrameInput& in, double ui
         }
         ImGui::Text("GPU total   %7.3f ms", in.stats->gpuTotalMs);
         const RenderStats& st = *in.stats;
+        // Items (entities) drawn, the draw calls they took, and those culled before the pass.
+        for (PassId p : {PassId::Shadow, PassId::Prepass, PassId::Scene}) {
+            const PassDraws& d = st.passDraws[size_t(p)];
+            if (p == PassId::Shadow && d.items == 0 && d.calls == 0 && d.culled == 0) {
+                ImGui::Text("draws %-7s  map not re-rendered", passName(p));
+                continue;
+            }
+            if (p == PassId::Prepass && d.calls == 0 && d.items == 0) continue;
+            ImGui::Text("draws %-7s %6u in %5u calls, %6u culled", passName(p), d.items, d.calls, d.culled);
+        }
         ImGui::Text("lights %u via %s", st.lightCount, lightPipelineName(st.lightPipeline));
         if (st.lightListCapacity > 0)
             ImGui::Text("  lists: %u per cell, max %u, %u overflowed", st.lightListCapacity, st.lightMaxPerCell,

@@ -20,6 +20,8 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
 
     r.addBool("shadow.enabled", &s.shadow.enabled, "sun shadows");
     r.addBool("shadow.cache", &s.shadow.cacheStatic, "skip re-rendering the shadow map while nothing it shows changed");
+    r.addBool("shadow.casterCulling", &s.shadow.casterCulling,
+              "leave out casters whose shadow cannot reach the view (same image)");
     r.addInt("shadow.resolution", &s.shadow.resolution, 256, 8192, "shadow map size in texels");
     r.addEnum("shadow.filter", &s.shadow.pcfRadius, {"hard", "pcf3x3", "pcf5x5", "pcf7x7", "poisson", "pcss"},
               "shadow filter (poisson: 16 rotated Poisson-disk taps over 2 texels; pcss: penumbrae as wide as the sun's "
@@ -96,6 +98,7 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addBool("atmosphere.fp16", &a.fp16, "store the LUTs in half floats (off: 32-bit floats)");
     r.addBool("atmosphere.alwaysUpdate", &a.alwaysUpdate, "recompute every LUT every frame (to measure their cost)");
     r.addBool("render.frustumCulling", &s.frustumCulling, "skip draws outside the camera's view (same image)");
+    r.addBool("render.instancing", &s.instancing, "one instanced draw per mesh and material (same image)");
     r.addFloat("sky.sunDiscSize", &s.sky.sunDiscDegrees, 0.05f, 10.0f, "angular radius of the sun disc in degrees");
     r.addFloat("sky.sunDiscScale", &s.sky.sunDiscScale, 0.0f, 1000.0f, "sun disc brightness");
     r.addFloat("sky.glow", &s.sky.glowStrength, 0.0f, 100.0f, "glow around the sun");

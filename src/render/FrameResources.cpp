@@ -10,6 +10,7 @@
 #include "interop.h"
 
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,8 @@ const std::vector<BindingDesc> kFrameBindings{
     {15, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // the sky's irradiance on the ground (1x1)
     {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // IBL: irradiance cube (ibl_lookup.glsl)
     {17, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kShading}, // IBL: prefiltered cube
+    // Per-instance world matrices (instance.glsl): texels, for the same reason as the lights.
+    {18, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
 };
 // Set 1 of the light compute passes: scene depth, the G-buffer targets, the HDR target.
 // (deferred.frag reads the first three too).
@@ -53,6 +56,7 @@ const std::vector<BindingDesc> kComputeBindings{
     {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
 };
 constexpr VkDeviceSize kCaptureBytes = 65536 * 16; // vertex positions the capture shaders may write
+constexpr uint32_t kMinInstances = 1024;
 
 } // namespace
 
@@ -87,6 +91,7 @@ FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : 
         writeUniformBuffer(device, f.set, 10, f.atmosphere.buffer, sizeof(gpu::AtmosphereUniforms));
         writeStorageBuffer(device, f.set, 4, mCapture.buffer, kCaptureBytes);
         writeImage(device, f.set, 2, mDfgLut.view, mDfgSampler);
+        allocateInstances(i, kMinInstances);
     }
 }
 
@@ -96,6 +101,7 @@ FrameResources::~FrameResources() {
         mResources.destroyNow(f.uniforms);
         mResources.destroyNow(f.water);
         mResources.destroyNow(f.atmosphere);
+        mResources.destroyNow(f.instances);
     }
     mResources.destroyNow(mCapture);
     mResources.destroyNow(mDfgLut);
@@ -122,6 +128,32 @@ void FrameResources::createDfgLut() {
     mResources.uploadImage(mDfgLut, halves.data(), halves.size() * sizeof(uint32_t));
     mDfgSampler = createSampler(mDevice, {.filter = VK_FILTER_LINEAR, .address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE},
                                 "penumbra.sampler.dfgLut");
+}
+
+void FrameResources::allocateInstances(uint32_t frame, uint32_t capacity) {
+    PerFrame& f = mFrames[frame];
+    mResources.destroyNow(f.instances);
+    const std::string n = "penumbra.frame" + std::to_string(frame) + ".instances";
+    f.instances = mResources.createBuffer(VkDeviceSize(capacity) * sizeof(glm::mat4), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                          MemoryUsage::Upload, n);
+    mResources.createTexelView(f.instances, VK_FORMAT_R32G32B32A32_SFLOAT, n + ".texels");
+    f.instanceCapacity = capacity;
+    writeUniformTexelBuffer(mDevice, f.set, 18, f.instances.texelView);
+}
+
+uint32_t FrameResources::reserveInstances(uint32_t frame, uint64_t count) {
+    const uint64_t limit = mDevice.properties().limits.maxTexelBufferElements / 4;
+    const uint64_t wanted = std::min(count, limit);
+    if (wanted > mFrames[frame].instanceCapacity) {
+        uint64_t capacity = mFrames[frame].instanceCapacity;
+        while (capacity < wanted) capacity *= 2;
+        allocateInstances(frame, uint32_t(std::min(capacity, limit)));
+    }
+    return mFrames[frame].instanceCapacity;
+}
+
+glm::mat4* FrameResources::instances(uint32_t frame) const {
+    return static_cast<glm::mat4*>(mFrames[frame].instances.mapped());
 }
 
 std::vector<glm::vec4> FrameResources::capturedPositions(size_t count) const {

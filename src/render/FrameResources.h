@@ -35,6 +35,11 @@ public:
     void* uniforms(uint32_t frame) const { return mFrames[frame].uniforms.mapped(); }
     void* waterUniforms(uint32_t frame) const { return mFrames[frame].water.mapped(); }
     void* atmosphereUniforms(uint32_t frame) const { return mFrames[frame].atmosphere.mapped(); }
+    // The slot's per-instance world matrices (binding 18, instance.glsl), persistently mapped.
+    // reserveInstances makes room for `count` (at most the device's texel-buffer limit) and
+    // returns the capacity; it may replace the buffer, so only for a slot whose fence was waited.
+    uint32_t reserveInstances(uint32_t frame, uint64_t count);
+    glm::mat4* instances(uint32_t frame) const;
     // What capture shaders (water_capture.vert) wrote; read only after the frame completed.
     std::vector<glm::vec4> capturedPositions(size_t count) const;
     // Points bindings 1 (comparison sampler) and 5 (raw depth, for the debug view) of every frame
@@ -48,11 +53,14 @@ public:
 
 private:
     void createDfgLut();
+    void allocateInstances(uint32_t frame, uint32_t capacity);
 
     struct PerFrame {
         GpuBuffer uniforms;
         GpuBuffer water;
         GpuBuffer atmosphere;
+        GpuBuffer instances;
+        uint32_t instanceCapacity = 0;
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     VulkanDevice& mDevice;

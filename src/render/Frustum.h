@@ -11,6 +11,8 @@ class Frustum {
 public:
     explicit Frustum(const glm::mat4& viewProj);
     bool intersects(glm::vec3 boxMin, glm::vec3 boxMax) const;
+    // Plane i (left, right, top, bottom, near, far in clip terms): inside where dot(xyz, p) + w >= 0.
+    const glm::vec4& plane(int i) const { return mPlanes[i]; }
 
 private:
     glm::vec4 mPlanes[6];

@@ -4,6 +4,7 @@
 #include "core/Paths.h"
 #include "penumbra/window/Window.h"
 #include "render/CameraRelative.h"
+#include "render/DrawBatches.h"
 #include "render/FloorProbe.h"
 #include "render/FrameResources.h"
 #include "render/Frustum.h"
@@ -11,6 +12,7 @@
 #include "render/FrameUniformsBuilder.h"
 #include "render/LightPlan.h"
 #include "render/SceneTargets.h"
+#include "render/ShadowReach.h"
 #include "render/AtmosphereModel.h"
 #include "render/passes/AtmospherePass.h"
 #include "render/passes/IblPass.h"
@@ -241,6 +243,7 @@ RenderStats RenderContext::stats() const {
     s.drawCalls = mDrawCalls;
     s.drawsCulled = mDrawsCulled;
     s.shadowRenders = mShadowRenders;
+    s.passDraws = mPassDraws;
     s.shaderCacheHits = mShaders->cacheHits();
     s.shaderCompiles = mShaders->compiles();
     s.lightPipeline = mLightStats.lightPipeline;
@@ -273,6 +276,21 @@ uint64_t skyKey(const gpu::FrameUniforms& u, const gpu::AtmosphereUniforms& a, c
     mix(&u.skyParams, sizeof(glm::vec4) * 3);    // the painted sky's disc, horizon and sun terms
     mix(&a, sizeof(a));
     return h ? h : 1;
+}
+
+// How far from a visible point's own light-space position its shadow lookup may read the map,
+// in light-space NDC (x, y over -1..1, z over 0..1): the normal offset plus the filter's reach in
+// texels (hard and box PCF: the 2x2 gather around each tap; Poisson: 2 texels; PCSS: its largest
+// radius), plus a texel for rounding.
+glm::vec3 shadowLookupMargin(const RenderSettings& s, const ShadowPass::LightFit& light, uint32_t resolution) {
+    const int filter = std::clamp(s.shadow.pcfRadius, 0, 5);
+    float texels = filter == PENUMBRA_SHADOW_POISSON ? 2.0f
+                   : filter == PENUMBRA_SHADOW_PCSS  ? std::max(s.shadow.pcssMaxRadius, s.shadow.pcssMinRadius)
+                                                     : float(filter);
+    texels += 2.0f;
+    const float texelWorld = light.width / float(resolution);
+    const float world = texels * texelWorld + std::abs(s.shadow.normalOffset) * texelWorld;
+    return {2.0f * world / light.extent.x, 2.0f * world / light.extent.y, world / light.depthRange};
 }
 
 uint32_t nextPowerOfTwo(uint32_t v) {
@@ -360,13 +378,32 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     VkCommandBuffer cmd = frame->cmd;
     mLightBuffers->record(cmd, frame->index, drawn.lights, drawn.view);
 
-    const uint64_t key = shadowsOn ? shadowMapKey(view, light.viewProj, shadowRes) : 0;
+    // Every pass writes its instances' world matrices into this slot's buffer: at most each draw
+    // once per pass (shadow, geometry, scene).
+    const uint32_t instanceCapacity = mFrameResources->reserveInstances(frame->index, 3 * uint64_t(view.draws.size()) + 1);
+    InstanceWriter instances(mFrameResources->instances(frame->index), instanceCapacity);
+    mPassDraws = {};
+    // The map holds only the casters whose shadow can reach the view (not in the map's own debug
+    // view, which shows all of it). Which ones joins the cache key, so the cached map is kept
+    // while that set stays the same.
+    CasterSelection casters;
+    if (shadowsOn) {
+        const bool cullCasters = settings.shadow.casterCulling && settings.debugView != int(DebugView::ShadowMap);
+        std::optional<ShadowReach> reach;
+        if (cullCasters) reach.emplace(drawn.proj * drawn.view, drawnLight.viewProj, shadowLookupMargin(settings, light, shadowRes),
+                                       settings.shadow.pcfRadius != PENUMBRA_SHADOW_PCSS);
+        casters = selectCasters(drawn, *mManager, reach ? &*reach : nullptr);
+    }
+    uint64_t key = shadowsOn ? shadowMapKey(view, light.viewProj, shadowRes) : 0;
+    if (casters.setKey) key = (key ^ casters.setKey) * 1099511628211ull + 1;
     if (shadowsOn && !(settings.shadow.cacheStatic && key == mShadowKey)) {
         mShadowKey = key;
         mShadowRenders++;
+        DrawSubmission submission{instances, settings.instancing, mPassDraws[size_t(PassId::Shadow)], mDrawCalls};
         mFrames->beginPass(*frame, uint32_t(PassId::Shadow));
-        mShadowPass->record(cmd, drawn, *mManager, frameSet, mDrawCalls);
+        mShadowPass->record(cmd, casters.casters, *mManager, frameSet, submission);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
+        mPassDraws[size_t(PassId::Shadow)].culled = casters.culled;
     }
     if (physicalSky || ibl) {
         mFrames->beginPass(*frame, uint32_t(PassId::Sky));
@@ -375,9 +412,9 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         if (ibl) mIbl->record(cmd, frameSet, settings.ibl, skyKey(uniforms, atmosphere, settings), physicalSky);
         mFrames->endPass(*frame, uint32_t(PassId::Sky));
     }
-    // The shadow map above drew every caster; the camera's passes draw what it can see.
+    // The camera's passes draw what it can see.
     cullToFrustum(drawn, settings.frustumCulling);
-    recordScene(*frame, plan, drawn, settings, shadowsOn, capture.countLights);
+    recordScene(*frame, plan, drawn, settings, shadowsOn, capture.countLights, instances);
     LightBuffers::recordHostRead(cmd);
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
     mPostPass->record(cmd, frame->target, settings.post);
@@ -453,7 +490,8 @@ Result<RenderContext::FloorTiming> RenderContext::measureFloor(const FloorCase& 
 }
 
 void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const SceneView& view,
-                                const RenderSettings& settings, bool shadowsOn, bool countLights) {
+                                const RenderSettings& settings, bool shadowsOn, bool countLights,
+                                InstanceWriter& instances) {
     VkCommandBuffer cmd = frame.cmd;
     VkDescriptorSet frameSet = mFrameResources->frameSet(frame.index);
     SceneConstants base{.debugView = uint32_t(std::clamp(settings.debugView, 0, int(DebugView::Ibl))),
@@ -478,15 +516,20 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
     input.opaque.lightMode = plan.opaqueMode;
     input.other = base;
     input.other.lightMode = plan.blendedMode;
+    DrawSubmission prepass{instances, settings.instancing, mPassDraws[size_t(PassId::Prepass)], mDrawCalls};
+    DrawSubmission scene{instances, settings.instancing, mPassDraws[size_t(PassId::Scene)], mDrawCalls};
+    mPassDraws[size_t(PassId::Scene)].culled = mDrawsCulled;
     auto timed = [&](PassId pass, auto&& record) {
         mFrames->beginPass(frame, uint32_t(pass));
         record();
         mFrames->endPass(frame, uint32_t(pass));
     };
+    if (plan.pipeline == LightPipeline::ForwardPlus || plan.pipeline == LightPipeline::Deferred)
+        mPassDraws[size_t(PassId::Prepass)].culled = mDrawsCulled;
     switch (plan.pipeline) {
     case LightPipeline::ForwardPlus:
         timed(PassId::Prepass, [&] {
-            mGeometryPass->record(cmd, MaterialPass::DepthOnly, base, view, *mTargets, *mManager, frameSet, mDrawCalls);
+            mGeometryPass->record(cmd, MaterialPass::DepthOnly, base, view, *mTargets, *mManager, frameSet, prepass);
         });
         timed(PassId::LightCull, [&] { mLightCull->recordTiles(cmd, frameSet, *mTargets, plan.cellsX, plan.cellsY); });
         input.depthWritten = true;
@@ -497,7 +540,7 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
         break;
     case LightPipeline::Deferred: {
         timed(PassId::Prepass, [&] {
-            mGeometryPass->record(cmd, MaterialPass::GBuffer, base, view, *mTargets, *mManager, frameSet, mDrawCalls);
+            mGeometryPass->record(cmd, MaterialPass::GBuffer, base, view, *mTargets, *mManager, frameSet, prepass);
         });
         if (plan.deferredMode == PENUMBRA_LIGHTS_TILES)
             timed(PassId::LightCull, [&] { mLightCull->recordTiles(cmd, frameSet, *mTargets, plan.cellsX, plan.cellsY); });
@@ -516,7 +559,7 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
     default: break;
     }
     timed(PassId::Scene, [&] {
-        mScenePass->record(cmd, view, settings, input, *mTargets, *mManager, frameSet, mDrawCalls);
+        mScenePass->record(cmd, view, settings, input, *mTargets, *mManager, frameSet, scene);
     });
 }
 

@@ -44,6 +44,7 @@ struct LightPlan;
 class FloorProbe;
 class PostPass;
 class ImGuiOverlay;
+class InstanceWriter;
 
 struct RenderConfig {
     Window* window = nullptr; // null: headless
@@ -83,6 +84,14 @@ struct IblImages {
     std::vector<OctahedralImage> prefiltered; // mip m: roughness m / (mips - 1)
 };
 
+// Draws of one pass in one frame: items (entities) drawn, the draw calls they took (instanced
+// draws merge items of one mesh and material) and the items culled before it.
+struct PassDraws {
+    uint32_t items = 0;
+    uint32_t calls = 0;
+    uint32_t culled = 0;
+};
+
 struct RenderStats {
     std::array<double, static_cast<size_t>(PassId::Count)> gpuMs{}; // negative: pass did not run
     double gpuTotalMs = 0.0;
@@ -92,6 +101,9 @@ struct RenderStats {
     uint64_t drawCalls = 0;
     uint32_t drawsCulled = 0; // of the last frame: scene draws outside the camera's frustum
     uint64_t shadowRenders = 0; // frames whose shadow map was (re)rendered
+    // Of the last frame, per pass. Shadow: casters drawn and culled (their shadow cannot reach the
+    // view), all zero when the cached map was kept; Scene and Prepass: culled = outside the frustum.
+    std::array<PassDraws, static_cast<size_t>(PassId::Count)> passDraws{};
     uint64_t shaderCacheHits = 0;
     uint64_t shaderCompiles = 0;
     // Point and spot lights of the most recent frame.
@@ -193,7 +205,7 @@ private:
     // Removes the draws the camera cannot see (none with culling off) and counts them.
     void cullToFrustum(SceneView& view, bool cull);
     void recordScene(const Frame& frame, const LightPlan& plan, const SceneView& view, const RenderSettings& settings,
-                     bool shadowsOn, bool countLights);
+                     bool shadowsOn, bool countLights, InstanceWriter& instances);
 
     RenderConfig mConfig;
     Log& mLog;
@@ -225,6 +237,7 @@ private:
     uint64_t mFramesRendered = 0;
     uint64_t mDrawCalls = 0;
     uint32_t mDrawsCulled = 0;
+    std::array<PassDraws, static_cast<size_t>(PassId::Count)> mPassDraws{}; // of the last frame
     uint64_t mShadowRenders = 0;
     uint64_t mShadowKey = 0; // what the current shadow map shows; 0 = nothing valid
     uint32_t mCellCapacity = 64;

@@ -42,6 +42,10 @@ struct SunSettings {
 struct ShadowSettings {
     bool enabled = true;
     bool cacheStatic = true; // keep the map while the sun and the casters do not move
+    // Leave out casters whose shadow cannot reach the camera's view (the image is the same). The
+    // map then holds only what the view needs, so with cacheStatic a camera move that changes the
+    // caster set re-renders it.
+    bool casterCulling = true;
     // 2048 texels over the default scene's ~30-unit bounds is ~1.5 cm a texel: crisp contact
     // shadows at 16 MiB of D32; larger buys nothing visible there.
     int resolution = 2048;
@@ -156,6 +160,8 @@ struct RenderSettings {
     bool qualityAuto = false;
     // Skip the scene's draws whose bounds lie outside the camera's frustum (the image is the same).
     bool frustumCulling = true;
+    // One instanced draw for the items that share mesh and material (the image is the same).
+    bool instancing = true;
     int debugView = static_cast<int>(DebugView::None);
     bool vsync = true;
 };

@@ -50,7 +50,6 @@ public:
         aimSun(c.scene(), mLoaded.sun, sunDirection(settings.sun), settings.sun.color, settings.sun.intensity);
         const SceneView view = c.measure(mLoaded.camera, row, {});
         // Counts: one frame as measured, one without the sky (the fragments that shade geometry).
-        const uint64_t drawsBefore = c.render().stats().drawCalls;
         c.render().renderFrame(view, settings, {.passCounters = true});
         const RenderStats all = c.render().stats();
         const bool sky = settings.sky.enabled;
@@ -59,9 +58,10 @@ public:
         settings.sky.enabled = sky;
         const RenderStats geometry = c.render().stats();
 
-        double casters = 0.0;
-        for (const DrawItem& d : view.draws) casters += d.castShadows ? 1.0 : 0.0;
-        const double sceneDraws = double(all.drawCalls - drawsBefore) - casters;
+        const PassDraws& shadowDraws = all.passDraws[size_t(PassId::Shadow)];
+        const PassDraws& sceneDrawn = all.passDraws[size_t(PassId::Scene)];
+        const double casters = shadowDraws.calls;
+        const double sceneDraws = sceneDrawn.calls;
         const PassCounters& shadow = all.passCounters[size_t(PassId::Shadow)];
         const PassCounters& sceneCounts = all.passCounters[size_t(PassId::Scene)];
         const PassCounters& post = all.passCounters[size_t(PassId::Post)];
@@ -82,8 +82,14 @@ public:
         const double shadowMs = row.gpuMedianMs[size_t(PassId::Shadow)];
         const double sceneMs = row.gpuMedianMs[size_t(PassId::Scene)];
         const double postMs = row.gpuMedianMs[size_t(PassId::Post)];
-        row.metrics = {{"draws", double(all.drawCalls - drawsBefore)},
+        row.metrics = {{"draws", double(shadowDraws.calls + sceneDrawn.calls)},
                        {"draws_culled", double(all.drawsCulled)},
+                       {"shadow_items", double(shadowDraws.items)},
+                       {"shadow_calls", double(shadowDraws.calls)},
+                       {"shadow_culled", double(shadowDraws.culled)},
+                       {"scene_items", double(sceneDrawn.items)},
+                       {"scene_calls", double(sceneDrawn.calls)},
+                       {"scene_culled", double(sceneDrawn.culled)},
                        {"shadow_triangles", double(shadow.primitives)},
                        {"shadow_vertices_shaded", double(shadow.vertexShaderInvocations)},
                        {"shadow_fragments", double(shadow.fragmentShaderInvocations)},

@@ -12,7 +12,7 @@ namespace penumbra {
 
 void GeometryPass::record(VkCommandBuffer cmd, MaterialPass pass, const SceneConstants& base, const SceneView& view,
                           SceneTargets& targets, ResourceManager& resources, VkDescriptorSet frameSet,
-                          uint64_t& drawCalls) {
+                          DrawSubmission& submission) {
     const bool gbuffer = pass == MaterialPass::GBuffer;
     // The light passes that read depth and the G-buffer: compute, or deferred.frag.
     constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
@@ -53,11 +53,13 @@ void GeometryPass::record(VkCommandBuffer cmd, MaterialPass pass, const SceneCon
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mFrame.sceneLayout(), 0, 1, &frameSet, 0, nullptr);
     SceneConstants constants = base;
     constants.pass = pass;
-    MaterialDrawer drawer(cmd, resources, mPipelines, mFrame.sceneLayout(), drawCalls);
+    MaterialDrawer drawer(cmd, resources, mPipelines, mFrame.sceneLayout(), submission);
+    std::vector<const DrawItem*> items;
     for (const DrawItem& d : view.draws) {
         const GpuMaterial* m = resources.material(d.material);
-        if (m && m->deferrable) drawer.draw(d, constants);
+        if (m && m->deferrable) items.push_back(&d);
     }
+    drawer.drawAll(items, true, constants, constants);
     vkCmdEndRendering(cmd);
     transitionImage(cmd, targets.depth(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                     VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,

@@ -8,6 +8,7 @@ namespace penumbra {
 class FrameResources;
 class PipelineCache;
 class SceneTargets;
+struct DrawSubmission;
 
 // Opaque geometry without lighting, before the light passes: the Forward+ depth pre-pass
 // (MaterialPass::DepthOnly) or the deferred G-buffer (MaterialPass::GBuffer). Only materials
@@ -18,7 +19,7 @@ public:
     GeometryPass(PipelineCache& pipelines, FrameResources& frame) : mPipelines(pipelines), mFrame(frame) {}
 
     void record(VkCommandBuffer cmd, MaterialPass pass, const SceneConstants& constants, const SceneView& view,
-                SceneTargets& targets, ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls);
+                SceneTargets& targets, ResourceManager& resources, VkDescriptorSet frameSet, DrawSubmission& submission);
 
 private:
     PipelineCache& mPipelines;

@@ -7,7 +7,26 @@
 
 namespace penumbra {
 
-bool MaterialDrawer::draw(const DrawItem& d, const SceneConstants& constants) {
+BatchKey MaterialDrawer::key(const DrawItem& d) const {
+    const GpuMaterial* material = mResources.material(d.material);
+    return {.mesh = d.mesh.bits,
+            .material = d.material.bits,
+            .mergeable = mSubmission.instancing && material && material->desc.vertexShader == "scene.vert"};
+}
+
+void MaterialDrawer::drawAll(std::span<const DrawItem* const> items, bool regroup, const SceneConstants& deferrable,
+                             const SceneConstants& other) {
+    std::vector<BatchKey> keys;
+    keys.reserve(items.size());
+    for (const DrawItem* d : items) keys.push_back(key(*d));
+    for (const DrawBatch& b : batchDraws(items, keys, regroup, mSubmission.instances)) {
+        const GpuMaterial* m = mResources.material(b.item->material);
+        draw(b, m && m->deferrable ? deferrable : other);
+    }
+}
+
+bool MaterialDrawer::draw(const DrawBatch& b, const SceneConstants& constants) {
+    const DrawItem& d = *b.item;
     const GpuMesh* mesh = mResources.mesh(d.mesh);
     const GpuMaterial* material = mResources.material(d.material);
     if (!mesh || !material) return false;
@@ -22,7 +41,7 @@ bool MaterialDrawer::draw(const DrawItem& d, const SceneConstants& constants) {
     vkCmdBindDescriptorSets(mCmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mLayout, 1, 1, &material->set, 0, nullptr);
     const MaterialDesc& m = material->desc;
     gpu::DrawPush push{};
-    push.model = d.world;
+    push.model = d.world; // for vertex shaders other than scene.vert (a batch of one)
     push.baseColor = m.baseColor;
     push.material = {m.specularStrength, m.shininess, m.alphaCutoff, m.emissive};
     push.maps = {m.normalScale, m.metallic, m.roughness, m.occlusion};
@@ -31,8 +50,10 @@ bool MaterialDrawer::draw(const DrawItem& d, const SceneConstants& constants) {
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(mCmd, 0, 1, &mesh->vertices.buffer, &offset);
     vkCmdBindIndexBuffer(mCmd, mesh->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(mCmd, mesh->indexCount, 1, 0, 0, 0);
-    mDrawCalls++;
+    vkCmdDrawIndexed(mCmd, mesh->indexCount, b.count, 0, 0, b.firstInstance);
+    mSubmission.drawCalls++;
+    mSubmission.counts.calls++;
+    mSubmission.counts.items += b.count;
     return true;
 }
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include "penumbra/render/SceneView.h"
+#include "render/DrawBatches.h"
 #include "render/ResourceManager.h"
+
+#include <vector>
 
 namespace penumbra {
 
@@ -12,11 +15,18 @@ class PipelineCache;
 class MaterialDrawer {
 public:
     MaterialDrawer(VkCommandBuffer cmd, ResourceManager& resources, PipelineCache& pipelines, VkPipelineLayout layout,
-                   uint64_t& drawCalls)
-        : mCmd(cmd), mResources(resources), mPipelines(pipelines), mLayout(layout), mDrawCalls(drawCalls) {}
+                   DrawSubmission& submission)
+        : mCmd(cmd), mResources(resources), mPipelines(pipelines), mLayout(layout), mSubmission(submission) {}
 
-    // False when the item cannot be drawn (stale mesh or material, dead texture, no pipeline).
-    bool draw(const DrawItem& item, const SceneConstants& constants);
+    // The batch key of an item: items of scene.vert materials (which read their world matrix
+    // per instance) merge by mesh and material when instancing is on; others draw one by one.
+    BatchKey key(const DrawItem& item) const;
+    // Batches `items` (see batchDraws) and draws each batch, the constants chosen per material
+    // (`deferrable` for materials shaded by scene.frag's deferrable path, else `other`).
+    void drawAll(std::span<const DrawItem* const> items, bool regroup, const SceneConstants& deferrable,
+                 const SceneConstants& other);
+    // False when the batch cannot be drawn (stale mesh or material, dead texture, no pipeline).
+    bool draw(const DrawBatch& batch, const SceneConstants& constants);
     // Something else bound a pipeline.
     void invalidate() { mBound = VK_NULL_HANDLE; }
 
@@ -25,7 +35,7 @@ private:
     ResourceManager& mResources;
     PipelineCache& mPipelines;
     VkPipelineLayout mLayout;
-    uint64_t& mDrawCalls;
+    DrawSubmission& mSubmission;
     VkPipeline mBound = VK_NULL_HANDLE;
 };
 

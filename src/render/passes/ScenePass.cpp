@@ -38,7 +38,7 @@ ScenePass::ScenePass(PipelineCache& pipelines, FrameResources& frame) : mPipelin
 
 void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings,
                        const ScenePassInput& input, SceneTargets& targets, ResourceManager& resources,
-                       VkDescriptorSet frameSet, uint64_t& drawCalls) {
+                       VkDescriptorSet frameSet, DrawSubmission& submission) {
     constexpr VkPipelineStageFlags2 kDepthStages =
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     constexpr VkAccessFlags2 kDepthAccess =
@@ -84,16 +84,19 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
     const VkPipelineLayout layout = mFrame.sceneLayout();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSet, 0, nullptr);
 
-    MaterialDrawer drawer(cmd, resources, mPipelines, layout, drawCalls);
+    MaterialDrawer drawer(cmd, resources, mPipelines, layout, submission);
     // Opaque geometry, then the sky behind it, then blended surfaces back to front over both.
-    std::vector<const DrawItem*> transparent;
+    // Opaque draws of one mesh and material merge wherever they are in the list (the depth test
+    // orders them; only fragments of exactly equal depth could resolve differently); blended
+    // ones only where they follow each other in the back-to-front order.
+    std::vector<const DrawItem*> opaque, transparent;
     for (const DrawItem& d : view.draws) {
         const GpuMaterial* m = resources.material(d.material);
         if (!m) continue;
         if (m->desc.blend == BlendMode::Alpha) transparent.push_back(&d);
-        else if (!m->deferrable) drawer.draw(d, input.other);
-        else if (!input.skipDeferrable) drawer.draw(d, input.opaque);
+        else if (!m->deferrable || !input.skipDeferrable) opaque.push_back(&d);
     }
+    drawer.drawAll(opaque, true, input.opaque, input.other);
     if (settings.sky.enabled) {
         const bool shadowMapView = settings.debugView == int(DebugView::ShadowMap);
         const bool physical = settings.sky.model == int(SkyModel::Physical);
@@ -101,12 +104,12 @@ void ScenePass::record(VkCommandBuffer cmd, const SceneView& view, const RenderS
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mPipelines.get(mSkyPipeline[variant]));
         drawer.invalidate();
         vkCmdDraw(cmd, 3, 1, 0, 0);
-        drawCalls++;
+        submission.drawCalls++;
     }
     auto distance = [&](const DrawItem* d) { return glm::length(glm::vec3(d->world[3]) - view.cameraPosition); };
     std::sort(transparent.begin(), transparent.end(),
               [&](const DrawItem* a, const DrawItem* b) { return distance(a) > distance(b); });
-    for (const DrawItem* d : transparent) drawer.draw(*d, input.other);
+    drawer.drawAll(transparent, false, input.other, input.other);
     vkCmdEndRendering(cmd);
     transitionImage(cmd, targets.hdr(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,

@@ -9,6 +9,7 @@ namespace penumbra {
 class FrameResources;
 class PipelineCache;
 class SceneTargets;
+struct DrawSubmission;
 
 // How the scene pass continues what earlier steps of the frame did.
 struct ScenePassInput {
@@ -27,7 +28,7 @@ public:
     ScenePass(PipelineCache& pipelines, FrameResources& frame);
 
     void record(VkCommandBuffer cmd, const SceneView& view, const RenderSettings& settings, const ScenePassInput& input,
-                SceneTargets& targets, ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls);
+                SceneTargets& targets, ResourceManager& resources, VkDescriptorSet frameSet, DrawSubmission& submission);
 
 private:
     PipelineCache& mPipelines;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/passes/ShadowPass.h"
 
+#include "render/DrawBatches.h"
 #include "render/FrameResources.h"
 #include "render/PipelineCache.h"
 #include "render/ResourceManager.h"
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace penumbra {
 
@@ -104,8 +106,8 @@ ShadowPass::LightFit ShadowPass::fitLight(glm::vec3 toSun, glm::vec3 bmin, glm::
     return fit;
 }
 
-void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
-                        const ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls) {
+void ShadowPass::record(VkCommandBuffer cmd, std::span<const DrawItem* const> casters, const ResourceManager& resources,
+                        VkDescriptorSet frameSet, DrawSubmission& submission) {
     transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -125,18 +127,33 @@ void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
     setFullViewport(cmd, extent);
     const VkPipelineLayout layout = mFrame.sceneLayout();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSet, 0, nullptr);
-    VkPipeline bound = VK_NULL_HANDLE;
-    for (const DrawItem& d : view.draws) {
-        if (!d.castShadows) continue;
-        const GpuMesh* mesh = resources.mesh(d.mesh);
-        if (!mesh) continue;
-        gpu::DrawPush push{};
-        push.model = d.world;
+    // Depth only: the map holds the nearest depth whatever the order, so casters of one mesh and
+    // pipeline (and, masked, material) merge wherever they are.
+    std::vector<const DrawItem*> items;
+    std::vector<BatchKey> keys;
+    items.reserve(casters.size());
+    keys.reserve(casters.size());
+    for (const DrawItem* d : casters) {
+        if (!resources.mesh(d->mesh)) continue;
         // Masked materials cast the shadow of what they leave of the surface.
-        const GpuMaterial* material = resources.material(d.material);
+        const GpuMaterial* material = resources.material(d->material);
         const bool masked = material && material->desc.blend == BlendMode::Mask;
         if (masked && !resources.texturesAlive(material->desc)) continue;
         // Materials that cull nothing (or front faces) cast from both sides.
+        const uint32_t twoSided = !material || material->desc.cull != CullMode::Back ? 1 : 0;
+        const uint32_t pipeline = masked ? mMaskPipelines[twoSided][material->desc.albedoTexture ? 1 : 0] : mPipeline[twoSided];
+        items.push_back(d);
+        keys.push_back({.mesh = d->mesh.bits,
+                        .material = masked ? d->material.bits : 0u,
+                        .variant = pipeline,
+                        .mergeable = submission.instancing});
+    }
+    VkPipeline bound = VK_NULL_HANDLE;
+    for (const DrawBatch& b : batchDraws(items, keys, true, submission.instances)) {
+        const DrawItem& d = *b.item;
+        const GpuMesh* mesh = resources.mesh(d.mesh);
+        const GpuMaterial* material = resources.material(d.material);
+        const bool masked = material && material->desc.blend == BlendMode::Mask;
         const uint32_t twoSided = !material || material->desc.cull != CullMode::Back ? 1 : 0;
         const VkPipeline pipeline = mPipelines.get(masked ? mMaskPipelines[twoSided][material->desc.albedoTexture ? 1 : 0]
                                                           : mPipeline[twoSided]);
@@ -144,6 +161,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;
         }
+        gpu::DrawPush push{};
         if (masked) {
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &material->set, 0, nullptr);
             push.baseColor = material->desc.baseColor;
@@ -153,8 +171,10 @@ void ShadowPass::record(VkCommandBuffer cmd, const SceneView& view,
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &mesh->vertices.buffer, &offset);
         vkCmdBindIndexBuffer(cmd, mesh->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, mesh->indexCount, 1, 0, 0, 0);
-        drawCalls++;
+        vkCmdDrawIndexed(cmd, mesh->indexCount, b.count, 0, 0, b.firstInstance);
+        submission.drawCalls++;
+        submission.counts.calls++;
+        submission.counts.items += b.count;
     }
     vkCmdEndRendering(cmd);
     transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,

@@ -4,8 +4,11 @@
 #include "penumbra/render/SceneView.h"
 #include "render/vulkan/GpuResources.h"
 
+#include <span>
+
 namespace penumbra {
 
+struct DrawSubmission;
 class FrameResources;
 class PipelineCache;
 class ResourceManager;
@@ -35,9 +38,10 @@ public:
     // Orthographic light view-projection covering the box [boundsMin, boundsMax] seen from
     // direction `toSun` (robust to a light parallel to +Y and to empty or zero-size bounds).
     static LightFit fitLight(glm::vec3 toSun, glm::vec3 boundsMin, glm::vec3 boundsMax);
-    // Draws every shadow caster; leaves the map in DEPTH_STENCIL_READ_ONLY_OPTIMAL.
-    void record(VkCommandBuffer cmd, const SceneView& view,
-                const ResourceManager& resources, VkDescriptorSet frameSet, uint64_t& drawCalls);
+    // Draws the given casters (castShadows items of the camera-relative view); leaves the map in
+    // DEPTH_STENCIL_READ_ONLY_OPTIMAL.
+    void record(VkCommandBuffer cmd, std::span<const DrawItem* const> casters, const ResourceManager& resources,
+                VkDescriptorSet frameSet, DrawSubmission& submission);
 
 private:
     void createMap(uint32_t resolution);
