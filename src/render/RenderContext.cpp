@@ -390,8 +390,18 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     if (shadowsOn) {
         const bool cullCasters = settings.shadow.casterCulling && settings.debugView != int(DebugView::ShadowMap);
         std::optional<ShadowReach> reach;
-        if (cullCasters) reach.emplace(drawn.proj * drawn.view, drawnLight.viewProj, shadowLookupMargin(settings, light, shadowRes),
-                                       settings.shadow.pcfRadius != PENUMBRA_SHADOW_PCSS);
+        // Receivers lie inside the scene's bounds unless a vertex shader moves them (water.vert).
+        const bool bounded = std::all_of(drawn.draws.begin(), drawn.draws.end(), [&](const DrawItem& d) {
+            const GpuMaterial* m = mManager->material(d.material);
+            return !m || m->desc.vertexShader == "scene.vert";
+        });
+        // Grown a little for the rounding between these bounds and the vertices drawn.
+        const glm::vec3 slack(1e-4f + 1e-4f * glm::length(drawn.boundsMax - drawn.boundsMin));
+        const glm::vec3 receiversMin = drawn.boundsMin - slack, receiversMax = drawn.boundsMax + slack;
+        if (cullCasters)
+            reach.emplace(drawn.proj * drawn.view, drawnLight.viewProj, shadowLookupMargin(settings, light, shadowRes),
+                          settings.shadow.pcfRadius != PENUMBRA_SHADOW_PCSS, bounded ? &receiversMin : nullptr,
+                          bounded ? &receiversMax : nullptr);
         casters = selectCasters(drawn, *mManager, reach ? &*reach : nullptr);
     }
     uint64_t key = shadowsOn ? shadowMapKey(view, light.viewProj, shadowRes) : 0;

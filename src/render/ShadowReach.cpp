@@ -37,31 +37,46 @@ template <class F> void forEachEdge(const std::array<glm::dvec3, 8>& c, F&& f) {
 
 } // namespace
 
-ShadowReach::ShadowReach(const glm::mat4& viewProj, const glm::mat4& lightViewProj, glm::vec3 margin, bool depthTest)
+ShadowReach::ShadowReach(const glm::mat4& viewProj, const glm::mat4& lightViewProj, glm::vec3 margin, bool depthTest,
+                         const glm::vec3* receiversMin, const glm::vec3* receiversMax)
     : mLight(lightViewProj), mDepthTest(depthTest) {
     const glm::dmat4 light(lightViewProj);
-    const glm::dmat4 invLight = glm::inverse(light);
     const glm::dmat4 invView = glm::inverse(glm::dmat4(viewProj));
-    // The map's box in light-space NDC, grown by the margin: receivers that far outside still
-    // read texels inside through their lookup offset and filter.
     const glm::dvec3 m(margin);
-    const Planes box{glm::dvec4(1, 0, 0, 1 + m.x), glm::dvec4(-1, 0, 0, 1 + m.x), glm::dvec4(0, 1, 0, 1 + m.y),
-                     glm::dvec4(0, -1, 0, 1 + m.y), glm::dvec4(0, 0, 1, m.z),      glm::dvec4(0, 0, -1, 1 + m.z)};
+    // Where receivers can be, in world space: the receivers' box when given, else the map's box
+    // in light-space NDC grown by the margin (receivers that far outside still read texels
+    // inside through their lookup offset and filter).
+    Planes box;
+    std::array<glm::dvec3, 8> boxCorners;
+    if (receiversMin && receiversMax) {
+        const glm::dvec3 lo(*receiversMin), hi(*receiversMax);
+        box = {glm::dvec4(1, 0, 0, -lo.x), glm::dvec4(-1, 0, 0, hi.x), glm::dvec4(0, 1, 0, -lo.y),
+               glm::dvec4(0, -1, 0, hi.y), glm::dvec4(0, 0, 1, -lo.z), glm::dvec4(0, 0, -1, hi.z)};
+        for (int i = 0; i < 8; ++i) boxCorners[i] = {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
+    } else {
+        const glm::dmat4 t = glm::transpose(light); // t[k]: row k of the light's matrix
+        box = {t[0] + glm::dvec4(0, 0, 0, 1 + m.x), glm::dvec4(0, 0, 0, 1 + m.x) - t[0], t[1] + glm::dvec4(0, 0, 0, 1 + m.y),
+               glm::dvec4(0, 0, 0, 1 + m.y) - t[1], t[2] + glm::dvec4(0, 0, 0, m.z),      glm::dvec4(0, 0, 0, 1 + m.z) - t[2]};
+        const glm::dmat4 invLight = glm::inverse(light);
+        for (int i = 0; i < 8; ++i) {
+            const glm::dvec3 b{(i & 1) ? 1 + m.x : -1 - m.x, (i & 2) ? 1 + m.y : -1 - m.y, (i & 4) ? 1 + m.z : -m.z};
+            boxCorners[i] = glm::dvec3(invLight * glm::dvec4(b, 1.0));
+        }
+    }
     const Frustum view(viewProj);
     Planes frustum;
     for (int i = 0; i < 6; ++i) frustum[i] = glm::dvec4(view.plane(i));
-    std::array<glm::dvec3, 8> frustumCorners, boxCorners; // in light NDC and in world space
+    std::array<glm::dvec3, 8> frustumCorners;
     for (int i = 0; i < 8; ++i) {
         const glm::dvec4 w = invView * glm::dvec4((i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : 0.0, 1.0);
-        frustumCorners[i] = glm::dvec3(light * glm::dvec4(glm::dvec3(w) / w.w, 1.0));
-        const glm::dvec3 b{(i & 1) ? 1 + m.x : -1 - m.x, (i & 2) ? 1 + m.y : -1 - m.y, (i & 4) ? 1 + m.z : -m.z};
-        boxCorners[i] = glm::dvec3(invLight * glm::dvec4(b, 1.0));
+        frustumCorners[i] = glm::dvec3(w) / w.w;
     }
     // R's vertices lie on the edges of the frustum inside the box and the box's inside the frustum.
     glm::dvec3 lo(1e300), hi(-1e300);
     auto add = [&](glm::dvec3 p) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
+        const glm::dvec3 q(light * glm::dvec4(p, 1.0));
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
         mEmpty = false;
     };
     glm::dvec3 a, b;
@@ -73,8 +88,8 @@ ShadowReach::ShadowReach(const glm::mat4& viewProj, const glm::mat4& lightViewPr
     });
     forEachEdge(boxCorners, [&](glm::dvec3 p, glm::dvec3 q) {
         if (clipSegment(frustum, p, q, a, b)) {
-            add(glm::dvec3(light * glm::dvec4(a, 1.0)));
-            add(glm::dvec3(light * glm::dvec4(b, 1.0)));
+            add(a);
+            add(b);
         }
     });
     // The texels those receivers read lie within the margin of them across the light; a 1e-4

@@ -14,7 +14,7 @@ class ResourceManager;
 // Which shadow casters can change what the camera sees. A receiver outside the map's box reads
 // "lit" whatever the map holds (its sides clamp to the border's depth 1, beyond the far plane and
 // before the near plane the comparison passes), so only the visible receivers inside it matter:
-// R = the view frustum clipped to the map's box. Each of them looks the map up within `margin`
+// R = the view frustum clipped to the map's box (or to a box known to hold every receiver). Each of them looks the map up within `margin`
 // of its own light-space position (normal offset, filter footprint). A caster can reach one only
 // if its light-space box overlaps R's, grown by that margin, across the light (x, y): the caster
 // swept along the light to the map's far plane meets R. With `depthTest`, also only if it is not
@@ -25,7 +25,10 @@ class ShadowReach {
 public:
     // viewProj: the camera's view-projection, lightViewProj: the map's (orthographic), both in the
     // space the caster boxes are given in. margin: light-space NDC units along x, y and z (0..1).
-    ShadowReach(const glm::mat4& viewProj, const glm::mat4& lightViewProj, glm::vec3 margin, bool depthTest);
+    // receiversMin/Max: a box that holds every receiver (the scene's bounds where no vertex
+    // shader moves vertices outside them); without it, the map's box.
+    ShadowReach(const glm::mat4& viewProj, const glm::mat4& lightViewProj, glm::vec3 margin, bool depthTest,
+                const glm::vec3* receiversMin = nullptr, const glm::vec3* receiversMax = nullptr);
     bool reaches(glm::vec3 boxMin, glm::vec3 boxMax) const;
     bool empty() const { return mEmpty; }
 

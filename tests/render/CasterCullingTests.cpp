@@ -84,7 +84,9 @@ TEST_F(CasterCulling, TheCulledShadowImageEqualsTheUnculledOne) {
         EXPECT_EQ(differingBytes(all, culled), 0u) << "caster culling changed the image";
         EXPECT_EQ(full.culled, 0u);
         EXPECT_EQ(full.items, 1u + 5u + 8u + 12u);
-        EXPECT_GE(some.culled, 8u) << "the pillars right of, left of and behind the view go";
+        // R's light-space box is conservative: of the pillars whose shadows miss the view, those
+        // behind the camera go for certain (those beside it lie inside that box here).
+        EXPECT_GE(some.culled, 4u) << "the pillars behind the camera go";
         EXPECT_GE(some.items, 1u + 5u + 8u) << "the ground, the cubes in view and the pillars shading it stay";
         EXPECT_GT(some.items, scene.items) << "casters outside the view are kept";
     }

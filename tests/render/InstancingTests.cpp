@@ -41,13 +41,12 @@ TEST_F(Instancing, TheInstancedImageEqualsOneDrawPerEntity) {
     // Meshes and materials alternate in entity order, so batches gather items from all over the
     // list; objects overlap and shadow each other.
     const MaterialHandle materials[4] = {grey, red, *blue, *green};
-    int count = 0;
+    int cubes = 0, spheres = 0;
     for (int i = -6; i <= 6; ++i)
-        for (int j = -6; j <= 6; ++j, ++count)
-        {
+        for (int j = -6; j <= 6; ++j) {
             // Blended ones are all spheres: their back-to-front runs merge too.
             const bool isCube = (i + j) % 2 != 0;
-            addObject(isCube ? *cube : *sphere, materials[(i * 7 + j * 3 + 40) % (isCube ? 3 : 4)],
+            addObject(isCube ? *cube : *sphere, materials[isCube ? cubes++ % 3 : spheres++ % 4],
                       {0.9f * i, 0.5f + 0.1f * (j % 3), 0.9f * j}, glm::vec3(0.7f + 0.04f * float((i + 6) % 5)));
         }
     const Entity camera = addCamera({0.0f, 5.0f, 9.0f}, {0.0f, 0.0f, 0.0f}, 60.0f);
@@ -67,7 +66,7 @@ TEST_F(Instancing, TheInstancedImageEqualsOneDrawPerEntity) {
         const Image8 instanced = mRender->capturedDisplay();
         const RenderStats many = mRender->stats();
         EXPECT_EQ(differingBytes(single, instanced), 0u) << "instancing changed the image";
-        for (PassId p : {PassId::Shadow, PassId::Scene}) {
+        for (PassId p : {PassId::Shadow, pipeline == LightPipeline::Deferred ? PassId::Prepass : PassId::Scene}) {
             const PassDraws& a = one.passDraws[size_t(p)];
             const PassDraws& b = many.passDraws[size_t(p)];
             EXPECT_EQ(a.items, b.items) << passName(p);
