@@ -29,7 +29,10 @@ void main() {
     vec3 body = mix(water.shallowColor.rgb, water.deepColor.rgb, 1.0 - exp(-0.6 * path));
     float shadow = shadowFactor(inWorldPos, vec3(0, 1, 0));
     vec3 sun = frame.sunColor.rgb * frame.sunDirection.w;
-    vec3 lit = body * (frame.ambientColor.rgb + shadow * sun * max(dot(n, l), 0.0));
+    // Light entering the water: the sky's irradiance (image-based with kIbl, as every surface is
+    // lit) and the shadowed sun.
+    vec3 skyIn = kIbl && kPbr ? iblDiffuse(n) : frame.ambientColor.rgb;
+    vec3 lit = body * (skyIn + shadow * sun * max(dot(n, l), 0.0));
 
     vec3 highlight;
     if (kPbr) {
