@@ -110,8 +110,10 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ContentExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ReferenceExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/AmbientExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ConvergenceExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/FloorModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/BenchScene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/AdaptiveTruth.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/SceneReference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/SkyComparison.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/SkyEnvironment.cpp

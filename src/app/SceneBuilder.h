@@ -4,9 +4,12 @@
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/HierarchyContext.h"
 #include "penumbra/render/RenderContext.h"
+#include "scene/SceneComponents.h"
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -25,7 +28,10 @@ public:
 
     Result<MeshHandle> mesh(const MeshData& data, const std::string& name) {
         auto m = mRender.createMesh(data, name);
-        if (m) mOut.meshes.push_back(*m);
+        if (m) {
+            mOut.meshes.push_back(*m);
+            mMeshes[m->bits] = std::make_shared<const MeshData>(data);
+        }
         return m;
     }
     // Blinn-Phong's terms, and PBR's (metallic 0 and the roughness the shininess stands for
@@ -40,7 +46,10 @@ public:
         d.metallic = pbr ? pbr->metallic : 0.0f;
         d.roughness = pbr ? pbr->roughness : roughnessFromShininess(shininess);
         auto m = mRender.createMaterial(d);
-        if (m) mOut.materials.push_back(*m);
+        if (m) {
+            mOut.materials.push_back(*m);
+            mMaterials[m->bits] = std::make_shared<const MaterialDesc>(d);
+        }
         return m;
     }
     Entity object(const std::string& name, MeshHandle mesh, MaterialHandle material, glm::vec3 position,
@@ -48,6 +57,10 @@ public:
         Entity e = mScene.createEntity(name);
         mScene.add(e, Transform{.position = position, .rotation = rotation, .scale = scale});
         mScene.add(e, Render{.mesh = mesh, .material = material});
+        const auto m = mMeshes.find(mesh.bits);
+        const auto d = mMaterials.find(material.bits);
+        if (m != mMeshes.end() && d != mMaterials.end())
+            mScene.add(e, SceneBuiltPrimitive{.mesh = m->second, .material = d->second});
         mOut.entities.push_back(e);
         return e;
     }
@@ -58,6 +71,9 @@ private:
     HierarchyContext& mScene;
     RenderContext& mRender;
     LoadedScene& mOut;
+    // CPU copies of what this builder made, by handle value (for SceneBuiltPrimitive).
+    std::map<uint32_t, std::shared_ptr<const MeshData>> mMeshes;
+    std::map<uint32_t, std::shared_ptr<const MaterialDesc>> mMaterials;
 };
 
 // Returns the error of a failed Result from the enclosing function.

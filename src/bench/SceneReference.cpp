@@ -119,6 +119,13 @@ Result<ReferenceScene> referenceSceneOf(HierarchyContext& scene, const SceneView
                                   .castShadows = render.castShadows});
             return;
         }
+        if (const SceneBuiltPrimitive* built = scene.get<SceneBuiltPrimitive>(e); built && built->mesh && built->material) {
+            ReferenceMaterial traced = referenceMaterial(*built->material, settings);
+            traced.opacity = built->material->baseColor.a;
+            out.meshes.push_back({.mesh = *built->mesh, .world = transform.world, .material = traced,
+                                  .castShadows = render.castShadows});
+            return;
+        }
         const ScenePrimitive* primitive = scene.get<ScenePrimitive>(e);
         const SceneMaterial* material = scene.get<SceneMaterial>(e);
         if (!primitive || !material) {

@@ -45,6 +45,13 @@ struct SceneModelPrimitive {
     bool mirrored = false;
 };
 
+// A built-in demo scene's drawn entity (SceneBuilder): the mesh and material exactly as the GPU
+// got them, shared between the entities that draw them, so the CPU references can trace it.
+struct SceneBuiltPrimitive {
+    std::shared_ptr<const MeshData> mesh;
+    std::shared_ptr<const MaterialDesc> material;
+};
+
 // Euler XYZ degrees as the user wrote them; valid only while Transform::rotation equals
 // `rotation` exactly, so an edit by anything else makes the quaternion authoritative again.
 struct SceneRotationDegrees {

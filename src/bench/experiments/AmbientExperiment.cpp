@@ -13,6 +13,7 @@
 // (the sky is the sun's light scattered), so the sky that lights the scene would not be the one
 // the scene has. Aerial perspective is off in the engine (the path tracer has no air between
 // surfaces), so the comparison is of surface light only.
+#include "bench/AdaptiveTruth.h"
 #include "bench/BenchContext.h"
 #include "bench/BenchScene.h"
 #include "bench/Experiment.h"
@@ -27,6 +28,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 
 namespace penumbra {
 namespace {
@@ -35,14 +37,17 @@ using Case = std::vector<std::pair<std::string, std::string>>;
 
 constexpr uint32_t kDiscSamples = 16;  // sun-visibility rays per pixel for the shadow mask
 constexpr int kMaskMargin = 2;          // pixels of margin around anything the sun reaches
+// The truth's samples per pixel: first traced, and the most the noise rule may ask for.
+constexpr uint32_t kTruthSpp = 128, kTruthSppMax = 2048, kTruthSppQuick = 16, kTruthSppQuickMax = 64;
 
 double luminance(const glm::vec4& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
 struct Truth {
-    PathTracedImage image;
+    std::unique_ptr<PathTracer> tracer;
+    AdaptiveTruth truth; // refined per row until it meets the noise rule for that row's error
     metrics::PixelMask shadowed; // surface pixels the sun does not reach, with a margin
     metrics::PixelMask surfaces;
-    double traceSeconds = 0.0, skySeconds = 0.0;
+    double skySeconds = 0.0;
     bool skyFromCache = false;
 };
 
@@ -79,31 +84,34 @@ public:
         const ImageF engine = c.render().capturedHdr();
         auto truth = reference(c, view, sceneName);
         if (!truth) return truth.error();
-        const Truth& t = **truth;
+        Truth& t = **truth;
+        const AdaptiveTruth::Score score = t.truth.refine(
+            [&](const PathTracedImage& image) { return metrics::rmse(engine, image.mean, t.shadowed); }, t.shadowed);
+        const PathTracedImage& image = t.truth.image();
 
-        double relative = 0.0, noise = 0.0;
+        double relative = 0.0;
         size_t count = 0;
         for (size_t i = 0; i < t.shadowed.size(); ++i) {
             if (!t.shadowed[i]) continue;
             const uint32_t x = uint32_t(i % engine.width), y = uint32_t(i / engine.width);
-            const double want = luminance(t.image.mean.at(x, y));
+            const double want = luminance(image.mean.at(x, y));
             relative += std::abs(luminance(engine.at(x, y)) - want) / std::max(want, 1e-6);
-            const double se = t.image.standardError.rgba[i * 4 + 3];
-            noise += se * se;
             ++count;
         }
         if (count == 0) return Error{"ambient: scene '" + sceneName + "' has no pixel the sun does not reach"};
-        const double rmse = metrics::rmse(engine, t.image.mean, t.shadowed);
-        const double rmsNoise = std::sqrt(noise / double(count));
-        const double peak = metrics::brightestChannel(t.image.mean, t.shadowed);
-        row.metrics = {{"rmse_shadowed", rmse},
-                       {"psnr_shadowed", metrics::psnr(engine, t.image.mean, peak, t.shadowed)},
+        const double peak = metrics::brightestChannel(image.mean, t.shadowed);
+        row.metrics = {{"rmse_shadowed", score.error},
+                       {"psnr_shadowed", metrics::psnr(engine, image.mean, peak, t.shadowed)},
                        {"mean_rel_shadowed", relative / double(count)},
-                       {"rmse_surfaces", metrics::rmse(engine, t.image.mean, t.surfaces)},
+                       {"rmse_surfaces", metrics::rmse(engine, image.mean, t.surfaces)},
                        {"shadowed_share", double(count) / double(t.shadowed.size())},
-                       {"reference_noise_rms", rmsNoise},
-                       {"noise_over_error", rmse > 0.0 ? rmsNoise / rmse : 0.0},
-                       {"trace_s", t.traceSeconds},
+                       {"reference_noise_rms", score.noise},
+                       {"noise_over_error", score.ratio()},
+                       // 1: the truth met the noise rule for this row; 0: the cap was hit first,
+                       // and the row's error is an upper bound.
+                       {"noise_ok", score.noiseOk ? 1.0 : 0.0},
+                       {"truth_spp", double(score.samples)},
+                       {"trace_s", t.truth.traceSeconds()},
                        {"sky_table_s", t.skySeconds},
                        {"sky_from_cache", t.skyFromCache ? 1.0 : 0.0}};
         return {};
@@ -140,7 +148,7 @@ private:
 
     // The path tracer's image of the scene under its sky and the mask of pixels the sun does not
     // reach; once per scene (it does not depend on the technique).
-    Result<const Truth*> reference(BenchContext& c, const SceneView& view, const std::string& sceneName) {
+    Result<Truth*> reference(BenchContext& c, const SceneView& view, const std::string& sceneName) {
         if (auto it = mTruths.find(sceneName); it != mTruths.end()) return &it->second;
         auto scene = referenceSceneOf(c.scene(), view, c.settings());
         if (!scene) return Error{"ambient: scene '" + sceneName + "': " + scene.error().message};
@@ -148,26 +156,26 @@ private:
         auto tracer = PathTracer::create(*scene);
         if (!tracer) return tracer.error();
         Truth t;
+        t.tracer = std::move(*tracer);
         const auto t0 = std::chrono::steady_clock::now();
         auto sky = skyEnvironment(view, c.settings(),
                                   c.options().quick ? quickSkyEnvironmentOptions() : SkyEnvironmentOptions{}, &t.skyFromCache);
         if (!sky) return Error{"ambient: " + sky.error().message};
         const auto t1 = std::chrono::steady_clock::now();
-        PathTracerOptions options{.width = c.width(), .height = c.height(),
-                                  .samplesPerPixel = c.options().quick ? 16u : 128u};
+        const bool quick = c.options().quick;
+        PathTracerOptions options{.width = c.width(), .height = c.height()};
         options.environment = *sky;
-        t.image = (*tracer)->render(options);
-        const auto t2 = std::chrono::steady_clock::now();
+        t.truth = AdaptiveTruth(*t.tracer, options, quick ? kTruthSppQuick : kTruthSpp, quick ? kTruthSppQuickMax : kTruthSppMax);
         t.skySeconds = std::chrono::duration<double>(t1 - t0).count();
-        t.traceSeconds = std::chrono::duration<double>(t2 - t1).count();
-        const ImageF visibility = (*tracer)->sunVisibility(options, kDiscSamples);
+        const PathTracedImage& image = t.truth.image();
+        const ImageF visibility = t.tracer->sunVisibility(options, kDiscSamples);
         const int w = int(c.width()), h = int(c.height());
         t.shadowed.assign(size_t(w) * h, 0);
         t.surfaces.assign(size_t(w) * h, 0);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 const size_t i = size_t(y) * w + x;
-                t.surfaces[i] = t.image.mean.rgba[i * 4 + 3] > 0.999f ? 1 : 0;
+                t.surfaces[i] = image.mean.rgba[i * 4 + 3] > 0.999f ? 1 : 0;
                 bool dark = t.surfaces[i] != 0;
                 for (int dy = -kMaskMargin; dark && dy <= kMaskMargin; ++dy)
                     for (int dx = -kMaskMargin; dark && dx <= kMaskMargin; ++dx) {
@@ -177,7 +185,7 @@ private:
                     }
                 t.shadowed[i] = dark ? 1 : 0;
             }
-        std::printf("ambient: %s traced in %.1f s (sky table %.1f s%s)\n", sceneName.c_str(), t.traceSeconds,
+        std::printf("ambient: %s traced in %.1f s (sky table %.1f s%s)\n", sceneName.c_str(), t.truth.traceSeconds(),
                     t.skySeconds, t.skyFromCache ? ", from the cache" : "");
         return &mTruths.emplace(sceneName, std::move(t)).first->second;
     }

@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: MIT
 // lights: the `lights` demo scene with 16..65536 point and spot lights x the four light pipelines
 // -> GPU ms per pass, lights evaluated per pixel, and the image difference from brute-force
-// forward at the same count. Writes DIR/lights-profile.json: the fastest pipeline per light
+// forward at the same count, and (up to kTruthLimit lights) the error of the engine's HDR image
+// against the path-traced ground truth of the same frame: the point and spot lights as the path
+// tracer has them (shadowed, bounced), the disc sun (below the horizon here: off), the scene's
+// sky as an environment light; the truth is refined until it meets the noise rule or its cap
+// (noise_ok). Writes DIR/lights-profile.json: the fastest pipeline per light
 // count on this device, the rules `render.pipeline=auto` follows (resources/profiles/).
+#include "bench/AdaptiveTruth.h"
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
+#include "bench/SceneReference.h"
+#include "bench/SkyEnvironment.h"
 #include "bench/experiments/LightsSceneRig.h"
 #include "penumbra/render/LightingProfile.h"
 #include "penumbra/render/RenderContext.h"
@@ -13,6 +20,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 
 namespace penumbra {
 namespace {
@@ -21,6 +29,16 @@ namespace {
 // frame at 1280x720.
 constexpr uint32_t kForwardLimitOnCpu = 1024;
 const char* const kPipelines[] = {"forward", "forwardplus", "deferred", "clustered"};
+// The path tracer evaluates every light at every bounce: scored against the truth up to this count.
+constexpr uint32_t kTruthLimit = 1024;
+// The truth's samples per pixel: first traced, and the most the noise rule may ask for.
+constexpr uint32_t kTruthSpp = 16, kTruthSppMax = 64, kTruthSppQuick = 4, kTruthSppQuickMax = 16;
+
+struct LightsTruth {
+    std::unique_ptr<PathTracer> tracer;
+    AdaptiveTruth truth;
+    metrics::PixelMask surfaces; // pixels where both images show a surface
+};
 
 class LightsExperiment final : public Experiment {
 public:
@@ -41,9 +59,10 @@ public:
         return mRig.setUp(c);
     }
     Status run(BenchContext& c, BenchRow& row) override {
-        if (Status s = mRig.measure(c, row); !s) return s;
+        const auto count = uint32_t(c.settings().lights.count);
+        SceneView view;
+        if (Status s = mRig.measure(c, row, count <= kTruthLimit, &view); !s) return s;
         const RenderSettings& s = c.settings();
-        const auto count = uint32_t(s.lights.count);
         const auto pipeline = LightPipeline(s.lighting.pipeline);
         const RenderStats stats = c.render().stats();
         const Image8& image = c.render().capturedDisplay();
@@ -59,6 +78,7 @@ public:
             row.metrics.push_back({"within_1_vs_forward", d.within1});
         }
         mTimes[count][pipeline] = row.gpuTotalMedianMs;
+        if (count <= kTruthLimit) return scoreAgainstTruth(c, view, count, row);
         return {};
     }
     std::string skipReason(BenchContext& c) const override {
@@ -72,6 +92,7 @@ public:
         mRig.tearDown(c);
         mForward.clear();
         mTimes.clear();
+        mTruths.clear();
     }
     ChartSpec chart() const override {
         return {.xLabel = "point and spot lights",
@@ -85,6 +106,47 @@ public:
     }
 
 private:
+    // The frame's HDR image against its path-traced truth (traced once per light count: every
+    // pipeline draws the same scene), over the pixels where both show a surface.
+    Status scoreAgainstTruth(BenchContext& c, const SceneView& view, uint32_t count, BenchRow& row) {
+        const ImageF engine = c.render().capturedHdr();
+        LightsTruth* t = nullptr;
+        if (auto it = mTruths.find(count); it != mTruths.end()) {
+            t = &it->second;
+        } else {
+            auto scene = referenceSceneOf(c.scene(), view, c.settings());
+            if (!scene) return Error{"lights: " + scene.error().message};
+            scene->sun.angularDiameterDeg = c.settings().sun.angularDiameterDeg;
+            auto tracer = PathTracer::create(*scene);
+            if (!tracer) return tracer.error();
+            const bool quick = c.options().quick;
+            PathTracerOptions options{.width = c.width(), .height = c.height()};
+            if (c.settings().sky.enabled) {
+                auto sky = skyEnvironment(view, c.settings(), quick ? quickSkyEnvironmentOptions() : SkyEnvironmentOptions{});
+                if (!sky) return Error{"lights: " + sky.error().message};
+                options.environment = *sky;
+            }
+            LightsTruth made{.tracer = std::move(*tracer)};
+            made.truth = AdaptiveTruth(*made.tracer, options, quick ? kTruthSppQuick : kTruthSpp,
+                                       quick ? kTruthSppQuickMax : kTruthSppMax);
+            const PathTracedImage& image = made.truth.image();
+            made.surfaces.assign(size_t(c.width()) * c.height(), 0);
+            for (size_t i = 0; i < made.surfaces.size(); ++i)
+                made.surfaces[i] = image.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+            t = &mTruths.emplace(count, std::move(made)).first->second;
+        }
+        const AdaptiveTruth::Score score = t->truth.refine(
+            [&](const PathTracedImage& image) { return metrics::rmse(engine, image.mean, t->surfaces); }, t->surfaces);
+        const ImageF& truth = t->truth.image().mean;
+        row.metrics.push_back({"truth_rmse_hdr", score.error});
+        row.metrics.push_back({"truth_psnr_hdr", metrics::psnr(engine, truth, metrics::brightestChannel(truth, t->surfaces), t->surfaces)});
+        row.metrics.push_back({"truth_noise_rms", score.noise});
+        row.metrics.push_back({"truth_noise_over_error", score.ratio()});
+        row.metrics.push_back({"noise_ok", score.noiseOk ? 1.0 : 0.0});
+        row.metrics.push_back({"truth_spp", double(score.samples)});
+        return {};
+    }
+
     // The fastest pipeline at each measured count; a switch between counts a and b happens at
     // their geometric mean.
     void writeProfile(BenchContext& c) const {
@@ -122,6 +184,7 @@ private:
     bool mSkipForward = false;
     std::map<uint32_t, Image8> mForward;
     std::map<uint32_t, std::map<LightPipeline, double>> mTimes;
+    std::map<uint32_t, LightsTruth> mTruths;
 };
 
 } // namespace

@@ -20,14 +20,15 @@ Status LightsSceneRig::setUp(BenchContext& c) {
     return {};
 }
 
-Status LightsSceneRig::measure(BenchContext& c, BenchRow& row) {
+Status LightsSceneRig::measure(BenchContext& c, BenchRow& row, bool hdr, SceneView* view) {
     for (const auto& [k, v] : mLoaded.settings)
         if (Status s = c.set(k, v); !s) return s;
     CameraController camera;
     camera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
     camera.apply(*c.scene().get<Transform>(mLoaded.camera));
     mLoaded.update(c.scene(), c.settings(), kTime);
-    c.measure(mLoaded.camera, row, {.display = true, .countLights = true}, kTime);
+    const SceneView measured = c.measure(mLoaded.camera, row, {.display = true, .hdr = hdr, .countLights = true}, kTime);
+    if (view) *view = measured;
     return {};
 }
 

@@ -4,6 +4,7 @@
 #include "bench/BenchTypes.h"
 #include "penumbra/core/Image.h"
 #include "penumbra/core/Result.h"
+#include "penumbra/render/SceneView.h"
 
 namespace penumbra {
 
@@ -14,8 +15,9 @@ class BenchContext;
 class LightsSceneRig {
 public:
     Status setUp(BenchContext& c);
-    // Measures the current case; the last frame captures the display and counts lights per pixel.
-    Status measure(BenchContext& c, BenchRow& row);
+    // Measures the current case; the last frame captures the display (and with `hdr` the linear
+    // HDR image) and counts lights per pixel. `view`, when set, receives the measured view.
+    Status measure(BenchContext& c, BenchRow& row, bool hdr = false, SceneView* view = nullptr);
     void tearDown(BenchContext& c);
 
 private:

@@ -10,6 +10,7 @@
 // the scene's budget. The shadow pass is rendered and timed every frame (the price of a moving
 // sun or moving casters; a static scene caches its map).
 #include "app/QualityProfile.h"
+#include "bench/AdaptiveTruth.h"
 #include "bench/BenchContext.h"
 #include "bench/BenchScene.h"
 #include "bench/BenchReport.h"
@@ -29,7 +30,9 @@ namespace {
 constexpr float kLitThreshold = 0.5f; // a filtered shadow factor at or above it counts as lit
 // The ground truth's samples: rays over the sun's disc per pixel, and paths per pixel.
 constexpr uint32_t kDiscSamples = 128, kDiscSamplesQuick = 32;
-constexpr uint32_t kTruthSpp = 32, kTruthSppQuick = 4;
+// The truth starts at these samples per pixel and is refined per row up to the cap until it
+// meets the noise rule for that row's error (noise_ok).
+constexpr uint32_t kTruthSpp = 32, kTruthSppQuick = 4, kTruthSppMax = 512, kTruthSppQuickMax = 16;
 
 class QualityExperiment final : public Experiment {
 public:
@@ -71,12 +74,26 @@ public:
         const std::vector<uint8_t> gpuLit = metrics::litMask(gpuFactor, kLitThreshold);
         if (Status s = updateReference(c, view); !s) return s;
         const metrics::PixelMask& mask = mAovs.hit;
+        const AdaptiveTruth::Score score = mTruth.refine(
+            [&](const PathTracedImage& truth) { return metrics::rmse(hdr, truth.mean, mTruthMask); }, mTruthMask);
+        const double softRmse = metrics::rmse(gpuFactor, mDiscVisibility, mTruthMask);
+        const double softNoise = visibilityNoiseRms(mDiscVisibility, mDiscSamples, mTruthMask);
         row.metrics = {{"misclassification", metrics::shadowMisclassification(mAovs.lit, gpuLit, mask)},
                        {"psnr_hdr", metrics::psnr(hdr, mReferenceHdr, mPeak, mask)},
+                       // The PSNR's peak (the hard reference's brightest channel) and the RMSE under it.
+                       {"psnr_peak", mPeak},
+                       {"rmse_hdr", metrics::rmse(hdr, mReferenceHdr, mask)},
                        {"disc_misclassification", metrics::shadowMisclassification(mDiscLit, gpuLit, mTruthMask)},
-                       {"disc_soft_rmse", metrics::rmse(gpuFactor, mDiscVisibility, mTruthMask)},
-                       {"disc_psnr_hdr", metrics::psnr(hdr, mTruth.mean, mTruthPeak, mTruthMask)},
-                       {"disc_truth_noise_rms", mTruthNoise}};
+                       {"disc_soft_rmse", softRmse},
+                       {"disc_psnr_hdr", metrics::psnr(hdr, mTruth.image().mean, mTruthPeak, mTruthMask)},
+                       {"disc_rmse_hdr", score.error},
+                       {"disc_truth_noise_rms", score.noise},
+                       {"disc_truth_spp", double(score.samples)},
+                       {"disc_soft_noise_rms", softNoise},
+                       // 1: both truths (the image's and the disc's share) meet the noise rule
+                       // for this row's errors; 0: a cap was hit, and the row's disc scores are
+                       // upper bounds.
+                       {"noise_ok", score.noiseOk && softNoise < kNoiseRule * softRmse ? 1.0 : 0.0}};
         return {};
     }
     Status finish(BenchContext& c, const std::vector<BenchRow>& rows) override {
@@ -101,6 +118,8 @@ public:
     void tearDown(BenchContext& c) override {
         releaseScene(mBench.loaded, c.scene(), c.render());
         mReference.reset();
+        mTruth = AdaptiveTruth{};
+        mTracer.reset();
     }
     ChartSpec chart() const override {
         return {.yMetric = "misclassification",
@@ -124,24 +143,18 @@ private:
         scene->sun.angularDiameterDeg = c.settings().sun.angularDiameterDeg;
         auto tracer = PathTracer::create(*scene);
         if (!tracer) return Error{"quality: scene '" + mBench.loaded.name + "': " + tracer.error().message};
+        mTracer = std::move(*tracer);
         const bool quick = c.options().quick;
-        const PathTracerOptions options{.width = c.width(), .height = c.height(),
-                                        .samplesPerPixel = quick ? kTruthSppQuick : kTruthSpp};
-        mDiscVisibility = (*tracer)->sunVisibility(options, quick ? kDiscSamplesQuick : kDiscSamples);
+        const PathTracerOptions options{.width = c.width(), .height = c.height()};
+        mDiscSamples = quick ? kDiscSamplesQuick : kDiscSamples;
+        mDiscVisibility = mTracer->sunVisibility(options, mDiscSamples);
         mDiscLit = metrics::litMask(mDiscVisibility, kLitThreshold);
-        mTruth = (*tracer)->render(options);
+        mTruth = AdaptiveTruth(*mTracer, options, quick ? kTruthSppQuick : kTruthSpp, quick ? kTruthSppQuickMax : kTruthSppMax);
         // Pixels where the truth's camera rays all hit (the engine's sky is not part of it).
+        const ImageF& mean = mTruth.image().mean;
         mTruthMask.assign(size_t(c.width()) * c.height(), 0);
-        double noise = 0.0;
-        size_t count = 0;
-        for (size_t i = 0; i < mTruthMask.size(); ++i) {
-            if (!(mTruth.mean.rgba[i * 4 + 3] > 0.999f) || !mAovs.hit[i]) continue;
-            mTruthMask[i] = 1;
-            noise += double(mTruth.standardError.rgba[i * 4 + 3]) * mTruth.standardError.rgba[i * 4 + 3];
-            ++count;
-        }
-        mTruthNoise = count ? std::sqrt(noise / double(count)) : 0.0;
-        mTruthPeak = metrics::brightestChannel(mTruth.mean, mTruthMask);
+        for (size_t i = 0; i < mTruthMask.size(); ++i) mTruthMask[i] = mean.rgba[i * 4 + 3] > 0.999f && mAovs.hit[i] ? 1 : 0;
+        mTruthPeak = metrics::brightestChannel(mean, mTruthMask);
         return {};
     }
 
@@ -152,10 +165,11 @@ private:
     double mPeak = 1.0;
     ImageF mDiscVisibility;          // the disc sun's visible share per pixel
     std::vector<uint8_t> mDiscLit;   // visibility >= kLitThreshold
-    PathTracedImage mTruth;
+    uint32_t mDiscSamples = kDiscSamples;
+    std::unique_ptr<PathTracer> mTracer;
+    AdaptiveTruth mTruth;            // refined per row until it meets the noise rule (or its cap)
     metrics::PixelMask mTruthMask;
     double mTruthPeak = 1.0;
-    double mTruthNoise = 0.0;        // RMS standard error of the truth's luminance over the mask
 };
 
 } // namespace

@@ -5,6 +5,9 @@
 // -> the error of the engine's HDR image against that ground truth (the sky's pixels included
 // when the sky is drawn), the reference's own noise, and PNGs to look at: engine | reference |
 // error heat map side by side, plus the reference as EXR with its per-pixel standard error.
+// The truth starts at x.spp samples per pixel and is refined up to x.max_spp (default 4 x x.spp,
+// x.spp itself with --quick) until it meets the noise rule for the error it measures (noise_ok).
+#include "bench/AdaptiveTruth.h"
 #include "bench/BenchContext.h"
 #include "bench/BenchScene.h"
 #include "bench/Experiment.h"
@@ -79,8 +82,9 @@ public:
         scene->sun.angularDiameterDeg = settings.sun.angularDiameterDeg;
         auto tracer = PathTracer::create(*scene);
         if (!tracer) return tracer.error();
-        PathTracerOptions options{.width = c.width(), .height = c.height(),
-                                  .samplesPerPixel = uint32_t(std::stoul(c.caseValue("x.spp", "64")))};
+        const uint32_t spp = uint32_t(std::stoul(c.caseValue("x.spp", "64")));
+        const uint32_t maxSpp = uint32_t(std::stoul(c.caseValue("x.max_spp", std::to_string(c.options().quick ? spp : 4 * spp))));
+        PathTracerOptions options{.width = c.width(), .height = c.height()};
         const auto t0 = std::chrono::steady_clock::now();
         if (skyLight) {
             auto sky = skyEnvironment(view, settings, c.options().quick ? quickSkyEnvironmentOptions() : SkyEnvironmentOptions{});
@@ -88,8 +92,8 @@ public:
             options.environment = *sky;
         }
         const auto t1 = std::chrono::steady_clock::now();
-        const PathTracedImage truth = (*tracer)->render(options);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        AdaptiveTruth adaptive(**tracer, options, spp, maxSpp);
+        const PathTracedImage& first = adaptive.image();
 
         // Scored: every pixel when the reference draws the sky the engine draws; else the pixels
         // where both show a surface. Surfaces and sky are also scored apart.
@@ -97,9 +101,16 @@ public:
         double noise = 0.0, surfaceNoise = 0.0;
         size_t count = 0, surfaceCount = 0;
         for (size_t i = 0; i < mask.size(); ++i) {
-            surfaces[i] = truth.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
-            skyPixels[i] = skyLight && truth.mean.rgba[i * 4 + 3] == 0.0f ? 1 : 0;
+            surfaces[i] = first.mean.rgba[i * 4 + 3] > 0.999f && engine.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+            skyPixels[i] = skyLight && first.mean.rgba[i * 4 + 3] == 0.0f ? 1 : 0;
             mask[i] = skyLight || surfaces[i] ? 1 : 0;
+        }
+        if (std::count(mask.begin(), mask.end(), uint8_t(1)) == 0) return Error{"reference: no pixel shows a surface"};
+        const AdaptiveTruth::Score score = adaptive.refine(
+            [&](const PathTracedImage& image) { return metrics::rmse(engine, image.mean, mask); }, mask);
+        const PathTracedImage& truth = adaptive.image();
+        const double seconds = adaptive.traceSeconds();
+        for (size_t i = 0; i < mask.size(); ++i) {
             if (!mask[i]) continue;
             const float se = truth.standardError.rgba[i * 4 + 3];
             if (surfaces[i]) {
@@ -109,7 +120,6 @@ public:
             noise += double(se) * se;
             ++count;
         }
-        if (count == 0) return Error{"reference: no pixel shows a surface"};
         const double rmsNoise = std::sqrt(noise / double(count));
         const size_t skyCount = size_t(std::count(skyPixels.begin(), skyPixels.end(), uint8_t(1)));
         const double rmse = metrics::rmse(engine, truth.mean, mask);
@@ -121,8 +131,12 @@ public:
                        // The rule: a reference scores an image only while its noise is under a
                        // tenth of the error it measures (noise adds in quadrature: < 0.5 %).
                        {"noise_over_error", rmse > 0.0 ? rmsNoise / rmse : 0.0},
+                       {"noise_ok", score.noiseOk ? 1.0 : 0.0},
+                       {"truth_spp", double(score.samples)},
                        {"rmse_surfaces", metrics::rmse(engine, truth.mean, surfaces)},
                        {"reference_noise_surfaces", surfaceCount ? std::sqrt(surfaceNoise / double(surfaceCount)) : 0.0},
+                       // Robust to the few pixels rare high-value paths rule (docs/accuracy.md).
+                       {"reference_noise_median", medianLuminanceNoise(truth.standardError, surfaces)},
                        // 0 (and sky_share 0) when no pixel shows the sky, or the sky is not scored.
                        {"rmse_sky", skyCount ? metrics::rmse(engine, truth.mean, skyPixels) : 0.0},
                        {"sky_share", double(skyCount) / double(mask.size())},

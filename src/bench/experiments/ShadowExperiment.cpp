@@ -12,6 +12,7 @@
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/Primitives.h"
 #include "reference/ImageMetrics.h"
+#include "bench/AdaptiveTruth.h"
 #include "reference/PathTracer.h"
 #include "reference/ReferenceRenderer.h"
 
@@ -152,9 +153,12 @@ public:
                        {"soft_misclassification",
                         metrics::shadowMisclassification(metrics::litMask(mDiscVisibility, kLitThreshold), gpuLit, mask)},
                        {"soft_rmse", metrics::rmse(gpuFactor, mDiscVisibility, mask)},
+                       // The disc share's binomial noise; noise_ok: under a tenth of soft_rmse.
+                       {"soft_noise_rms", visibilityNoiseRms(mDiscVisibility, kDiscSamples, mask)},
                        {"rmse_hdr", metrics::rmse(hdr, mReferenceHdr, mask)},
                        {"psnr_hdr", metrics::psnr(hdr, mReferenceHdr, mReferencePeak, mask)},
                        {"ssim", metrics::ssim(hdr, mReferenceHdr, mReferencePeak, mask)}};
+        row.metrics.push_back({"noise_ok", row.metric("soft_noise_rms") < kNoiseRule * row.metric("soft_rmse") ? 1.0 : 0.0});
         return {};
     }
     void tearDown(BenchContext& c) override {
