@@ -71,7 +71,9 @@ TEST(ReferenceBench, TracesScoresAndWritesTheDefaultScene) {
     ASSERT_EQ(samples8, 8.0) << "--quick traces 8 samples and is not refined";
     ASSERT_GE(samples64, 64.0);
     EXPECT_EQ(more.at("noise_ok"), more.at("noise_over_error") < 0.1 ? 1.0 : 0.0) << "noise_ok is the rule applied";
-    if (more.at("noise_ok") == 0.0) EXPECT_EQ(samples64, 256.0) << "the truth stops short of the rule only at its cap";
+    if (more.at("noise_ok") == 0.0) {
+        EXPECT_EQ(samples64, 256.0) << "the truth stops short of the rule only at its cap";
+    }
     const double expected = std::sqrt(samples64 / samples8);
     std::printf("reference noise %g -> %g spp: %.3g -> %.3g (ratio %.3g, 1/sqrt(N) says %.3g)\n", samples8, samples64,
                 noise8, noise64, noise8 / noise64, expected);
