@@ -20,6 +20,9 @@ void EditorReference::draw(const EditorRect& rect, const ReferenceStatus* status
     const ReferenceStatus none;
     const ReferenceStatus& s = status ? *status : none;
     const ReferenceProgress& p = s.progress;
+    // A trace started elsewhere (a script) shows its own sample count.
+    if (p.target != 0 && p.target != mShownTarget) mSamples = int(p.target);
+    mShownTarget = p.target;
     ImGui::SetNextItemWidth(120.0f);
     ImGui::SliderInt("spp", &mSamples, 4, 1024, "%d", ImGuiSliderFlags_Logarithmic);
     ImGui::SameLine();

@@ -3,6 +3,8 @@
 #include "app/EditorState.h"
 #include "app/ReferenceRequest.h"
 
+#include <cstdint>
+
 namespace penumbra {
 
 // The "Reference" window (View > Reference): traces the current view with the path tracer in the
@@ -16,6 +18,7 @@ public:
 private:
     bool mOpen = false;
     int mSamples = 64;
+    uint32_t mShownTarget = 0; // the trace target the slider last followed
 };
 
 } // namespace penumbra

@@ -10,6 +10,8 @@
 #include "app/SceneExtraction.h"
 #include "app/SceneLoader.h"
 #include "app/SettingsBinding.h"
+#include "penumbra/window/Window.h"
+#include "support/XvfbServer.h"
 
 #include <gtest/gtest.h>
 
@@ -32,12 +34,23 @@ std::string outDir() {
 
 class ReferenceWindowTest : public ::testing::Test {
 protected:
-    void SetUp() override {
+    void SetUp() override { ASSERT_NO_FATAL_FAILURE(start(false)); }
+
+    // Windowed: a GLFW window on a private Xvfb, the editor's GLFW backend; else headless.
+    void start(bool windowed) {
         mLog.setEchoLevel(LogLevel::Warning);
+        if (windowed) {
+            auto xvfb = XvfbServer::start();
+            ASSERT_TRUE(xvfb) << "the windowed test needs Xvfb: " << xvfb.error().message;
+            mXvfb = std::move(*xvfb);
+            auto window = Window::create({.title = "penumbra reference test", .width = 480, .height = 270}, mLog);
+            ASSERT_TRUE(window) << window.error().message;
+            mWindow = std::move(*window);
+        }
         bindSettings(mRegistry, mSettings, mCameraSettings);
-        mEditor = std::make_unique<EditorUi>(mLog, mRegistry, nullptr);
+        mEditor = std::make_unique<EditorUi>(mLog, mRegistry, mWindow.get());
         auto render = RenderContext::create(
-            {.window = nullptr, .width = kWidth, .height = kHeight, .validation = true, .ui = true}, mLog);
+            {.window = mWindow.get(), .width = kWidth, .height = kHeight, .validation = true, .ui = true}, mLog);
         ASSERT_TRUE(render) << render.error().message;
         mRender = std::move(*render);
         SceneSource source;
@@ -46,20 +59,31 @@ protected:
         mLoaded = std::move(*loaded);
         mCamera.setOrbit(mLoaded.focus, mLoaded.distance, mLoaded.yawDeg, mLoaded.pitchDeg);
     }
-    void TearDown() override {
-        mPreview.reset(*mRender);
-        mRender->waitIdle();
-        EXPECT_EQ(mRender->validationMessageCount(), 0u);
-        releaseScene(mLoaded, mScene, *mRender);
+    void TearDown() override { stop(); }
+
+    void stop() {
+        if (mRender) {
+            mPreview.reset(*mRender);
+            mRender->waitIdle();
+            EXPECT_EQ(mRender->validationMessageCount(), 0u);
+            releaseScene(mLoaded, mScene, *mRender);
+        }
+        // The overlay (in the RenderContext) before the ImGui context, the editor before the window.
         mRender.reset();
         mEditor.reset();
+        mWindow.reset();
+        mXvfb.reset();
     }
 
     // App::frame in miniature, with the preview around renderFrame as App has it.
     void frame(CaptureRequest capture = {}) {
+        if (mWindow) {
+            mWindow->pollEvents();
+            if (mWindow->consumeResized()) mRender->notifyWindowResized();
+        }
         mTime += kDt;
         aimSun(mScene, mLoaded.sun, sunDirection(mSettings.sun), mSettings.sun.color, mSettings.sun.intensity);
-        mCamera.update(nullptr, kDt, CameraController::Mode(mCameraSettings.mode), mCameraSettings.moveSpeed);
+        mCamera.update(mWindow.get(), kDt, CameraController::Mode(mCameraSettings.mode), mCameraSettings.moveSpeed);
         if (Transform* ct = mScene.get<Transform>(mLoaded.camera)) mCamera.apply(*ct);
         mScene.updateTransforms(mTime, kDt);
         const RenderStats stats = mRender->stats();
@@ -67,9 +91,10 @@ protected:
         UiFrameInput in{.stats = &stats, .deviceName = mRender->deviceName(), .currentScene = mLoaded.name,
                         .reference = &status};
         EditorScene target{mScene, *mRender, mLoaded};
-        mEditor->build(float(kDt), kWidth, kHeight, in, target);
+        const uint32_t width = mRender->targetWidth(), height = mRender->targetHeight();
+        mEditor->build(float(kDt), width, height, in, target);
         const EditorRequests requests = mEditor->takeRequests();
-        const SceneView view = extractSceneView(mScene, mLoaded.camera, float(kWidth) / kHeight, *mRender, mTime);
+        const SceneView view = extractSceneView(mScene, mLoaded.camera, float(width) / float(height), *mRender, mTime);
         const RenderSettings drawWith = mPreview.beforeFrame(requests.reference, *mRender, mSettings, capture);
         ASSERT_TRUE(mRender->renderFrame(view, drawWith, capture));
         mPreview.afterFrame(*mRender, mScene, view, mSettings);
@@ -85,6 +110,8 @@ protected:
     }
 
     Log mLog;
+    std::unique_ptr<XvfbServer> mXvfb;
+    std::unique_ptr<Window> mWindow;
     ParameterRegistry mRegistry;
     RenderSettings mSettings;
     CameraSettings mCameraSettings;
@@ -164,6 +191,32 @@ TEST_F(ReferenceWindowTest, TracesBesideTheFramesAndShowsTheReferenceAndTheError
     mPreview.reset(*mRender);
     EXPECT_FALSE(mPreview.status().traced);
     EXPECT_EQ(mPreview.display(), ReferenceDisplay::Engine);
+}
+
+// In a real window (GLFW on Xvfb, presented): the same flow end to end, and a screenshot with the
+// window open to look at.
+TEST_F(ReferenceWindowTest, TracesAndShowsTheReferenceInAWindowUnderXvfb) {
+    stop();
+    ASSERT_NO_FATAL_FAILURE(start(true));
+    ASSERT_TRUE(mRegistry.set("ibl.enabled", "false"));
+    ASSERT_TRUE(mRegistry.set("sky.enabled", "false"));
+    ASSERT_NO_FATAL_FAILURE(frame());
+    mEditor->script().traceReference(4);
+    ASSERT_NO_FATAL_FAILURE(frame());
+    ASSERT_NO_FATAL_FAILURE(waitForTrace());
+    EXPECT_EQ(mPreview.status().progress.samples, 4u);
+    EXPECT_EQ(mPreview.reference().mean.width, mRender->targetWidth());
+    mEditor->script().showReference(ReferenceDisplay::Reference);
+    ASSERT_NO_FATAL_FAILURE(frame({.hdr = true}));
+    const PathTracedImage truth = mPreview.reference();
+    const ImageF& shown = mRender->capturedHdr();
+    ASSERT_EQ(shown.rgba.size(), truth.mean.rgba.size());
+    double worst = 0.0;
+    for (size_t i = 0; i < shown.rgba.size(); ++i)
+        if (i % 4 != 3) worst = std::max(worst, double(std::abs(shown.rgba[i] - truth.mean.rgba[i])) / std::max(1.0f, truth.mean.rgba[i]));
+    EXPECT_LT(worst, 1e-3);
+    ASSERT_NO_FATAL_FAILURE(frame({.display = true, .includeUi = true}));
+    EXPECT_TRUE(writePng(outDir() + "/reference-window-xvfb.png", mRender->capturedDisplay()));
 }
 
 TEST_F(ReferenceWindowTest, CancelStopsTheTraceAndKeepsWhatItHas) {
