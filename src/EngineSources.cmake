@@ -54,6 +54,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/LightField.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorActions.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorCommands.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/EditorHistory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorComponentCommands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorConsole.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorHierarchy.cpp
@@ -77,6 +78,8 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
 list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/scene/JsonDocument.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/JsonObjectReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/LoadedScene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene/ModelNodes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/PrimitiveMesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/SafeFileIo.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene/SceneCapture.cpp

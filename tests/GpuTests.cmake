@@ -40,7 +40,8 @@ penumbra_add_test(NAME penumbra_bench_tests LIBS penumbra_engine SOURCES
 )
 penumbra_add_test(NAME penumbra_model_tests LIBS penumbra_engine penumbra_test_support SOURCES app/ModelSceneTests.cpp support/HeadlessFixture.cpp)
 penumbra_add_test(NAME penumbra_editor_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 600 SOURCES
-  app/EditorTests.cpp app/EditorRoundTripTests.cpp app/EditorReferenceTests.cpp support/HeadlessFixture.cpp
+  app/EditorTests.cpp app/EditorRoundTripTests.cpp app/EditorReferenceTests.cpp app/EditorPropertyTests.cpp
+  support/HeadlessFixture.cpp
   support/XvfbServer.cpp)
 penumbra_add_test(NAME penumbra_lights_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 600 SOURCES
   render/LightPipelineTests.cpp

@@ -265,26 +265,6 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     return out;
 }
 
-void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& render) {
-    if (loaded.release) loaded.release(scene);
-    for (Entity e : loaded.entities) scene.destroyEntity(e);
-    for (MaterialHandle m : loaded.materials) render.destroy(m);
-    for (TextureHandle t : loaded.textures) render.destroy(t);
-    for (MeshHandle m : loaded.meshes) render.destroy(m);
-    loaded = LoadedScene{};
-}
-
-void addCameraAndSun(HierarchyContext& scene, LoadedScene& out) {
-    out.camera = scene.createEntity("Camera");
-    scene.add(out.camera, Transform{});
-    scene.add(out.camera, Camera{});
-    out.entities.push_back(out.camera);
-    out.sun = scene.createEntity("Sun");
-    scene.add(out.sun, Transform{});
-    scene.add(out.sun, Light{.type = LightType::Directional});
-    out.entities.push_back(out.sun);
-}
-
 void aimSun(HierarchyContext& scene, Entity sun, glm::vec3 toSun, glm::vec3 color, float intensity) {
     Transform* t = scene.get<Transform>(sun);
     Light* l = scene.get<Light>(sun);

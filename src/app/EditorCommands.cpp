@@ -72,10 +72,19 @@ Entity EditorCommands::find(std::string_view name) const {
     return {};
 }
 
+bool EditorCommands::modelNode(Entity e) const { return mScene.hierarchy.has<SceneModelNode>(e); }
+
+bool EditorCommands::refuseModelNode(Entity e, const char* what) {
+    if (!modelNode(e)) return false;
+    refuse(std::string(what) + ": '" + std::string(mScene.hierarchy.name(e)) +
+           "' is part of a model: only its transform, material, Render (visibility) and castShadows can change");
+    return true;
+}
+
 bool EditorCommands::sceneOwned(Entity e) const { return e && (e == mScene.loaded.camera || e == mScene.loaded.sun); }
 
 bool EditorCommands::rename(Entity e, const std::string& name) {
-    if (!editable(e, "rename")) return false;
+    if (!editable(e, "rename") || refuseModelNode(e, "rename")) return false;
     if (mScene.hierarchy.name(e) == name) return true;
     if (name.empty()) mScene.hierarchy.remove<Name>(e);
     else mScene.hierarchy.add(e, Name{name});
@@ -85,6 +94,8 @@ bool EditorCommands::rename(Entity e, const std::string& name) {
 
 Result<Entity> EditorCommands::create(EditorShape shape, Entity parent) {
     if (parent && (!mScene.hierarchy.isAlive(parent) || sceneOwned(parent))) parent = {};
+    // Nothing goes inside a model: a new entity under one of its nodes goes under the model's entity.
+    while (parent && modelNode(parent)) parent = mScene.hierarchy.parent(parent);
     const std::string name = kShapeNames[size_t(shape)];
     const Entity e = mScene.hierarchy.createEntity(name);
     if (!e) return Error{"create: too many entities"};
@@ -106,6 +117,18 @@ Result<Entity> EditorCommands::create(EditorShape shape, Entity parent) {
 bool EditorCommands::destroy(Entity e) {
     if (!editable(e, "delete")) return false;
     if (sceneOwned(e)) return refuse("delete: the scene's camera and sun cannot be deleted");
+    if (refuseModelNode(e, "delete")) return false;
+    // The subtree's meshes and materials stay until no undo step needs them.
+    std::vector<Entity> stack{e};
+    while (!stack.empty()) {
+        const Entity at = stack.back();
+        stack.pop_back();
+        if (const Render* r = mScene.hierarchy.get<Render>(at)) {
+            mState.retiredMeshes.push_back(r->mesh);
+            mState.retiredMaterials.push_back(r->material);
+        }
+        for (Entity c : mScene.hierarchy.children(at)) stack.push_back(c);
+    }
     for (Entity a = mState.selected; a; a = mScene.hierarchy.parent(a))
         if (a == e) mState.selected = {};
     mScene.hierarchy.destroyEntity(e);
@@ -131,6 +154,8 @@ Entity EditorCommands::copySubtree(Entity source, Entity parent) {
     copyComponent<SceneMaterial>(h, source, copy);
     copyComponent<SceneModel>(h, source, copy);
     copyComponent<SceneRotationDegrees>(h, source, copy);
+    copyComponent<SceneModelNode>(h, source, copy);
+    copyComponent<SceneModelPrimitive>(h, source, copy);
     if (parent) h.setParent(copy, parent);
     mScene.loaded.entities.push_back(copy);
     // The span is invalidated by createEntity(); copy the list first.
@@ -141,6 +166,7 @@ Entity EditorCommands::copySubtree(Entity source, Entity parent) {
 
 Result<Entity> EditorCommands::duplicate(Entity e) {
     if (!editable(e, "duplicate")) return Error{mState.status};
+    if (refuseModelNode(e, "duplicate")) return Error{mState.status};
     if (sceneOwned(e)) {
         refuse("duplicate: the scene's camera and sun cannot be duplicated");
         return Error{mState.status};
@@ -169,6 +195,7 @@ bool EditorCommands::reparent(Entity child, Entity parent) {
     if (parent && !h.isAlive(parent)) return refuse("re-parent: the new parent does not exist");
     if (sceneOwned(child) || sceneOwned(parent))
         return refuse("re-parent: the scene's camera and sun take no part in the hierarchy");
+    if (refuseModelNode(child, "re-parent") || refuseModelNode(parent, "re-parent")) return false;
     if (h.parent(child) == parent) return true;
     const glm::mat4 world = worldOf(child);
     if (!h.setParent(child, parent))

@@ -4,6 +4,7 @@
 #include "penumbra/core/Log.h"
 #include "penumbra/core/Result.h"
 #include "penumbra/core/SceneDescription.h"
+#include "penumbra/hierarchy/Components.h"
 #include "penumbra/hierarchy/HierarchyContext.h"
 
 #include <glm/glm.hpp>
@@ -62,11 +63,26 @@ public:
     // A new mesh for e alone; the old one is destroyed when nothing else uses it.
     Status setPrimitive(Entity e, const PrimitiveDescription& primitive);
 
-    // Render comes with a unit cube and a new material; Light as a point light.
+    // Render comes with a unit cube and a new material (on a model's node: the mesh and material
+    // the model gave it); Light as a point light.
     Status addComponent(Entity e, EditorComponent component);
     bool removeComponent(Entity e, EditorComponent component);
+    // Light and Camera fields; refused when out of what a scene file accepts.
+    bool setLight(Entity e, const Light& light);
+    bool setCamera(Entity e, const Camera& camera);
 
-    void markDirty() { mState.dirty = true; }
+    // Loads the glTF at `path` (loadGltf) under a new entity named after the file, below `parent`
+    // (null: a root), and selects it. Saved as a `model` entry; its nodes are part of the model:
+    // only their transform, material, visibility (the Render component) and castShadows are
+    // edited, and they cannot be renamed, deleted, duplicated, re-parented or given children.
+    Result<Entity> addModel(const std::string& path, Entity parent);
+    // Whether e is a node a model made (SceneModelNode).
+    bool modelNode(Entity e) const;
+
+    void markDirty() {
+        mState.dirty = true;
+        mState.pendingEdit = true;
+    }
     EditorScene& scene() { return mScene; }
     const EditorScene& scene() const { return mScene; }
     EditorState& state() { return mState; }
@@ -78,6 +94,7 @@ private:
     Result<MeshHandle> newMesh(const PrimitiveDescription& primitive);
     Status addShape(Entity e, const PrimitiveDescription& primitive, const std::string& materialName);
     void releaseMeshIfUnused(MeshHandle mesh);
+    bool refuseModelNode(Entity e, const char* what);
     Entity copySubtree(Entity source, Entity parent);
     glm::mat4 worldOf(Entity e) const;
     void forgetDeadEntities();

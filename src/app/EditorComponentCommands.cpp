@@ -4,6 +4,8 @@
 
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/render/RenderContext.h"
+#include "assets/GltfLoader.h"
+#include "scene/ModelNodes.h"
 #include "scene/PrimitiveMesh.h"
 #include "scene/SceneComponents.h"
 #include "scene/SceneEntityParser.h"
@@ -11,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <memory>
 
 namespace penumbra {
 namespace {
@@ -93,16 +97,9 @@ Status EditorCommands::addShape(Entity e, const PrimitiveDescription& primitive,
     return {};
 }
 
-void EditorCommands::releaseMeshIfUnused(MeshHandle mesh) {
-    bool used = false;
-    mScene.hierarchy.each<Render>([&](Entity, Render& r) { used = used || r.mesh == mesh; });
-    if (used) return;
-    auto& meshes = mScene.loaded.meshes;
-    if (const auto it = std::find(meshes.begin(), meshes.end(), mesh); it != meshes.end()) {
-        meshes.erase(it);
-        mScene.render.destroy(mesh);
-    }
-}
+// Undo may bring the mesh back: it is destroyed by EditorHistory once no step needs it (and with
+// the scene otherwise).
+void EditorCommands::releaseMeshIfUnused(MeshHandle mesh) { mState.retiredMeshes.push_back(mesh); }
 
 size_t EditorCommands::materialUsers(Entity e) const {
     const Render* own = mScene.hierarchy.get<Render>(e);
@@ -138,13 +135,15 @@ Status EditorCommands::setMaterial(Entity e, const MaterialDescription& material
     });
     for (Entity user : users) mScene.hierarchy.add(user, SceneMaterial{.desc = material, .albedo = albedo});
     // The new material takes the old one's place, so saving keeps the material order.
+    // The old one stays (released with the scene) until no undo step needs it.
     auto& materials = mScene.loaded.materials;
     if (const auto it = std::find(materials.begin(), materials.end(), old); it != materials.end()) {
         *it = *handle;
-        mScene.render.destroy(old);
+        materials.push_back(old);
     } else {
         materials.push_back(*handle);
     }
+    mState.retiredMaterials.push_back(old);
     markDirty();
     return {};
 }
@@ -169,6 +168,7 @@ Status EditorCommands::separateMaterial(Entity e) {
 
 Status EditorCommands::setPrimitive(Entity e, const PrimitiveDescription& primitive) {
     if (!editable(e, "primitive")) return Error{mState.status};
+    if (refuseModelNode(e, "primitive")) return Error{mState.status};
     if (!mScene.hierarchy.has<Render>(e)) {
         refuse("primitive: the entity has no Render");
         return Error{mState.status};
@@ -191,6 +191,18 @@ Status EditorCommands::setPrimitive(Entity e, const PrimitiveDescription& primit
 Status EditorCommands::addComponent(Entity e, EditorComponent component) {
     if (!editable(e, "add component")) return Error{mState.status};
     HierarchyContext& h = mScene.hierarchy;
+    if (const SceneModelNode* node = h.get<SceneModelNode>(e)) {
+        if (component != EditorComponent::Render || !node->hasRender) {
+            refuseModelNode(e, "add component");
+            return Error{mState.status};
+        }
+        if (!h.has<Render>(e)) {
+            const Render shown{.mesh = node->mesh, .material = node->material};
+            h.add(e, shown);
+            markDirty();
+        }
+        return {};
+    }
     switch (component) {
     case EditorComponent::Transform:
         if (!h.has<Transform>(e)) h.add(e, Transform{});
@@ -199,13 +211,12 @@ Status EditorCommands::addComponent(Entity e, EditorComponent component) {
         if (h.has<Render>(e)) break;
         if (Status s = addShape(e, PrimitiveDescription{}, std::string(h.name(e))); !s) return s;
         break;
-    // Scene files have no lights or cameras: these are not saved, so they leave the scene clean.
     case EditorComponent::Light:
         if (!h.has<Light>(e)) h.add(e, Light{.type = LightType::Point});
-        return {};
+        break;
     case EditorComponent::Camera:
         if (!h.has<Camera>(e)) h.add(e, Camera{});
-        return {};
+        break;
     }
     markDirty();
     return {};
@@ -215,6 +226,7 @@ bool EditorCommands::removeComponent(Entity e, EditorComponent component) {
     if (!editable(e, "remove component")) return false;
     if (sceneOwned(e)) return refuse("remove component: the scene's camera and sun keep theirs");
     HierarchyContext& h = mScene.hierarchy;
+    if (modelNode(e) && component != EditorComponent::Render) return !refuseModelNode(e, "remove component");
     switch (component) {
     case EditorComponent::Transform:
         h.remove<Transform>(e);
@@ -223,17 +235,94 @@ bool EditorCommands::removeComponent(Entity e, EditorComponent component) {
     case EditorComponent::Render:
         if (const Render* r = h.get<Render>(e)) {
             const MeshHandle mesh = r->mesh;
+            const MaterialHandle material = r->material;
             h.remove<Render>(e);
             h.remove<ScenePrimitive>(e);
             h.remove<SceneMaterial>(e);
             releaseMeshIfUnused(mesh);
+            mState.retiredMaterials.push_back(material);
         }
         break;
-    case EditorComponent::Light: h.remove<Light>(e); return true;
-    case EditorComponent::Camera: h.remove<Camera>(e); return true;
+    case EditorComponent::Light: h.remove<Light>(e); break;
+    case EditorComponent::Camera: h.remove<Camera>(e); break;
     }
     markDirty();
     return true;
+}
+
+namespace {
+
+bool finiteIn(float v, float lo, float hi) { return v >= lo && v <= hi; }
+
+} // namespace
+
+bool EditorCommands::setLight(Entity e, const Light& light) {
+    if (!editable(e, "light")) return false;
+    Light* l = mScene.hierarchy.get<Light>(e);
+    if (!l) return refuse("light: the entity has no Light");
+    const float most = float(kMaxLightValue);
+    for (int i = 0; i < 3; ++i)
+        if (!finiteIn(light.color[i], 0.0f, most)) return refuse("light: colour components must be in [0, 10^6]");
+    if (!finiteIn(light.intensity, 0.0f, most) || !finiteIn(light.range, 0.0f, most))
+        return refuse("light: intensity and range must be in [0, 10^6]");
+    const float cone = float(kMaxConeRadians);
+    if (!finiteIn(light.innerConeRad, 0.0f, cone) || !finiteIn(light.outerConeRad, 0.0f, cone))
+        return refuse("light: cone angles must be in [0, 90] degrees");
+    *l = light;
+    if (!sceneOwned(e)) markDirty(); // the sun follows sun.* and is not saved
+    return true;
+}
+
+bool EditorCommands::setCamera(Entity e, const Camera& camera) {
+    if (!editable(e, "camera")) return false;
+    Camera* c = mScene.hierarchy.get<Camera>(e);
+    if (!c) return refuse("camera: the entity has no Camera");
+    if (!(camera.verticalFovRad > 0.0f && camera.verticalFovRad < 3.14159f))
+        return refuse("camera: the field of view must be in (0, 180) degrees");
+    if (!finiteIn(camera.nearPlane, 1.0e-6f, 1.0e6f) || !finiteIn(camera.farPlane, 0.0f, 1.0e7f) ||
+        !(camera.farPlane > camera.nearPlane))
+        return refuse("camera: near must be in (0, 10^6] and far beyond it, at most 10^7");
+    *c = camera;
+    if (!sceneOwned(e)) markDirty(); // the scene's camera follows the controller and camera.fov
+    return true;
+}
+
+Result<Entity> EditorCommands::addModel(const std::string& path, Entity parent) {
+    if (parent && (!mScene.hierarchy.isAlive(parent) || sceneOwned(parent))) parent = {};
+    while (parent && modelNode(parent)) parent = mScene.hierarchy.parent(parent);
+    auto model = loadGltf(path);
+    if (!model) {
+        refuse("add model: " + model.error().message);
+        return Error{mState.status};
+    }
+    for (const std::string& w : model->warnings) mLog.warn("scene", w);
+    HierarchyContext& h = mScene.hierarchy;
+    const Entity e = h.createEntity(std::filesystem::path(path).stem().string());
+    if (!e) {
+        refuse("add model: too many entities");
+        return Error{mState.status};
+    }
+    h.add(e, Transform{});
+    std::error_code ec;
+    const std::string resolved = std::filesystem::absolute(path, ec).lexically_normal().string();
+    h.add(e, SceneModel{.path = path, .resolved = ec ? path : resolved});
+    if (parent) h.setParent(e, parent);
+    LoadedScene part;
+    if (Status s = instantiateModelNodes(std::make_shared<const Model>(std::move(*model)), path, e, h,
+                                         mScene.render, part);
+        !s) {
+        h.destroyEntity(e);
+        refuse("add model: " + s.error().message);
+        return Error{mState.status};
+    }
+    mScene.loaded.entities.push_back(e);
+    for (auto* list : {&part.entities}) mScene.loaded.entities.insert(mScene.loaded.entities.end(), list->begin(), list->end());
+    mScene.loaded.meshes.insert(mScene.loaded.meshes.end(), part.meshes.begin(), part.meshes.end());
+    mScene.loaded.materials.insert(mScene.loaded.materials.end(), part.materials.begin(), part.materials.end());
+    mScene.loaded.textures.insert(mScene.loaded.textures.end(), part.textures.begin(), part.textures.end());
+    select(e);
+    markDirty();
+    return e;
 }
 
 } // namespace penumbra

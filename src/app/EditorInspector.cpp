@@ -130,6 +130,10 @@ void EditorInspector::renderSection(EditorCommands& commands, Entity e) {
 
 void EditorInspector::primitiveFields(EditorCommands& commands, Entity e) {
     const ScenePrimitive* primitive = commands.scene().hierarchy.get<ScenePrimitive>(e);
+    if (const SceneModelNode* node = commands.scene().hierarchy.get<SceneModelNode>(e); node && !primitive) {
+        ImGui::TextDisabled("mesh from its model (node %u); saved as the model's", node->node);
+        return;
+    }
     if (!primitive) {
         ImGui::TextDisabled("mesh built in code: not saved");
         if (ImGui::Button("Replace by a cube")) (void)commands.setPrimitive(e, PrimitiveDescription{});
@@ -228,40 +232,46 @@ void EditorInspector::materialFields(EditorCommands& commands, Entity e) {
 }
 
 void EditorInspector::lightSection(EditorCommands& commands, Entity e) {
-    Light* light = commands.scene().hierarchy.get<Light>(e);
-    if (!light) return;
+    const Light* current = commands.scene().hierarchy.get<Light>(e);
+    if (!current) return;
+    Light edited = *current;
+    Light* light = &edited;
+    bool changed = false;
     bool keep = true;
     if (ImGui::CollapsingHeader("Light", commands.sceneOwned(e) ? nullptr : &keep, ImGuiTreeNodeFlags_DefaultOpen)) {
         static const char* const types[] = {"directional", "point", "spot"};
         int type = int(light->type);
-        if (enumCombo("type", &type, types)) light->type = LightType(type);
-        ImGui::ColorEdit3("colour", &light->color.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
-        ImGui::DragFloat("intensity", &light->intensity, 0.05f, 0.0f, 1.0e4f, "%.3f", kClamp);
-        ImGui::DragFloat("range", &light->range, 0.1f, 0.0f, 1.0e6f, "%.2f", kClamp);
+        if (enumCombo("type", &type, types)) light->type = LightType(type), changed = true;
+        changed |= ImGui::ColorEdit3("colour", &light->color.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        changed |= ImGui::DragFloat("intensity", &light->intensity, 0.05f, 0.0f, 1.0e4f, "%.3f", kClamp);
+        changed |= ImGui::DragFloat("range", &light->range, 0.1f, 0.0f, 1.0e6f, "%.2f", kClamp);
         float inner = glm::degrees(light->innerConeRad), outer = glm::degrees(light->outerConeRad);
         if (ImGui::DragFloat("inner cone", &inner, 0.2f, 0.0f, 90.0f, "%.1f deg", kClamp))
-            light->innerConeRad = glm::radians(inner);
+            light->innerConeRad = glm::radians(inner), changed = true;
         if (ImGui::DragFloat("outer cone", &outer, 0.2f, 0.0f, 90.0f, "%.1f deg", kClamp))
-            light->outerConeRad = glm::radians(outer);
-        ImGui::TextDisabled("%s", e == commands.scene().loaded.sun ? "colour and intensity follow the sun.* settings"
-                                                                   : "lights are not saved in scene files");
+            light->outerConeRad = glm::radians(outer), changed = true;
+        if (e == commands.scene().loaded.sun) ImGui::TextDisabled("colour and intensity follow the sun.* settings");
     }
+    if (changed) commands.setLight(e, edited);
     if (!keep) commands.removeComponent(e, EditorComponent::Light);
 }
 
 void EditorInspector::cameraSection(EditorCommands& commands, Entity e) {
-    Camera* camera = commands.scene().hierarchy.get<Camera>(e);
-    if (!camera) return;
+    const Camera* current = commands.scene().hierarchy.get<Camera>(e);
+    if (!current) return;
+    Camera edited = *current;
+    Camera* camera = &edited;
+    bool changed = false;
     bool keep = true;
     if (ImGui::CollapsingHeader("Camera", commands.sceneOwned(e) ? nullptr : &keep, ImGuiTreeNodeFlags_DefaultOpen)) {
         float fov = glm::degrees(camera->verticalFovRad);
         if (ImGui::DragFloat("vertical fov", &fov, 0.2f, 1.0f, 179.0f, "%.1f deg", kClamp))
-            camera->verticalFovRad = glm::radians(fov);
-        ImGui::DragFloat("near", &camera->nearPlane, 0.001f, 1.0e-4f, camera->farPlane * 0.99f, "%.4f", kClamp);
-        ImGui::DragFloat("far", &camera->farPlane, 1.0f, camera->nearPlane * 1.01f, 1.0e7f, "%.1f", kClamp);
-        ImGui::TextDisabled("%s", e == commands.scene().loaded.camera ? "the fov follows camera.fov"
-                                                                      : "cameras are not saved in scene files");
+            camera->verticalFovRad = glm::radians(fov), changed = true;
+        changed |= ImGui::DragFloat("near", &camera->nearPlane, 0.001f, 1.0e-4f, camera->farPlane * 0.99f, "%.4f", kClamp);
+        changed |= ImGui::DragFloat("far", &camera->farPlane, 1.0f, camera->nearPlane * 1.01f, 1.0e7f, "%.1f", kClamp);
+        if (e == commands.scene().loaded.camera) ImGui::TextDisabled("the fov follows camera.fov");
     }
+    if (changed) commands.setCamera(e, edited);
     if (!keep) commands.removeComponent(e, EditorComponent::Camera);
 }
 

@@ -49,6 +49,11 @@ float EditorSceneMenu::draw(const UiFrameInput& in, EditorState& state, bool& vi
             if (ImGui::MenuItem("Screenshot", "F12")) state.requests.screenshot = true;
             ImGui::EndMenu();
         }
+        if (ImGui::BeginMenu("Edit")) {
+            if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.canUndo)) state.undo = true;
+            if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.canRedo)) state.redo = true;
+            ImGui::EndMenu();
+        }
         if (ImGui::BeginMenu("View")) {
             if (ImGui::MenuItem("Editor", "F1", visible)) visible = !visible;
             if (ImGui::MenuItem("Reference", nullptr, referenceOpen)) referenceOpen = !referenceOpen;

@@ -75,6 +75,18 @@ Status EditorScript::run(const EditorAction& a, EditorCommands& commands, Editor
         state.requests.reference.samples = uint32_t(a.value.x);
         return {};
     case Kind::ShowReference: state.requests.reference.show = ReferenceDisplay(int(a.value.x)); return {};
+    case Kind::Undo:
+        if (!state.canUndo) return Error{"nothing to undo"};
+        state.undo = true;
+        return {};
+    case Kind::Redo:
+        if (!state.canRedo) return Error{"nothing to redo"};
+        state.redo = true;
+        return {};
+    case Kind::AddModel: {
+        auto e = commands.addModel(a.text, selected);
+        return e ? Status{} : Status{e.error()};
+    }
     }
     return {};
 }

@@ -36,6 +36,9 @@ struct EditorAction {
         ReloadShaders,
         TraceReference,
         ShowReference,
+        Undo,
+        Redo,
+        AddModel,
     };
     Kind kind = Kind::Select;
     std::string text;  // entity name, new name, path, scene or parameter key
@@ -95,6 +98,14 @@ public:
     }
     EditorScript& showReference(ReferenceDisplay display) {
         return push({.kind = EditorAction::Kind::ShowReference, .value = glm::vec3(float(display))});
+    }
+
+    // Edit > Undo / Redo.
+    EditorScript& undo() { return push({.kind = EditorAction::Kind::Undo}); }
+    EditorScript& redo() { return push({.kind = EditorAction::Kind::Redo}); }
+    // A glTF model under the selection (EditorCommands::addModel).
+    EditorScript& addModel(std::string path) {
+        return push({.kind = EditorAction::Kind::AddModel, .text = std::move(path)});
     }
 
     bool empty() const { return mActions.empty(); }

@@ -5,6 +5,7 @@
 #include "penumbra/hierarchy/Entity.h"
 
 #include <string>
+#include <vector>
 
 namespace penumbra {
 
@@ -38,6 +39,12 @@ struct EditorRect {
 struct EditorState {
     Entity selected;
     bool dirty = false; // unsaved changes: parameters, transforms, the hierarchy, materials
+    bool pendingEdit = false; // an edit since the last undo step was recorded (EditorHistory)
+    bool undo = false, redo = false; // asked for this frame (Edit menu, keys, EditorScript)
+    bool canUndo = false, canRedo = false;
+    // GPU resources an edit stopped using; EditorHistory destroys them once no undo step needs them.
+    std::vector<MeshHandle> retiredMeshes;
+    std::vector<MaterialHandle> retiredMaterials;
     EditorRequests requests;
     std::string status; // last outcome shown in the menu bar
 };

@@ -68,6 +68,10 @@ EditorRequests EditorUi::takeRequests() {
 void EditorUi::sceneLoaded() {
     mState.selected = {};
     mState.dirty = false;
+    mState.pendingEdit = false;
+    mState.retiredMeshes.clear(); // released with the scene they belonged to
+    mState.retiredMaterials.clear();
+    mHistory.clear();
 }
 
 void EditorUi::build(float dt, uint32_t width, uint32_t height, const UiFrameInput& in, EditorScene& scene) {
@@ -94,6 +98,16 @@ void EditorUi::build(float dt, uint32_t width, uint32_t height, const UiFrameInp
         mConsole.draw(layout.console);
         mReference.draw(layout.reference, in.reference, mState);
     }
+    // Ctrl+Z / Ctrl+Shift+Z (or Ctrl+Y), outside text fields.
+    if (!io.WantTextInput && io.KeyCtrl) {
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false)) (io.KeyShift ? mState.redo : mState.undo) = true;
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false)) mState.redo = true;
+    }
+    // A drag or text edit in progress is one step, recorded when it ends.
+    if (!ImGui::IsAnyItemActive()) mHistory.record(scene, mState, mRegistry);
+    if (mState.undo) mState.status = mHistory.undo(scene, mState, mRegistry) ? "undone" : "nothing to undo";
+    if (mState.redo) mState.status = mHistory.redo(scene, mState, mRegistry) ? "redone" : "nothing to redo";
+    mState.undo = mState.redo = false;
     ImGui::Render();
     mLastBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

@@ -2,6 +2,7 @@
 #pragma once
 #include "app/EditorConsole.h"
 #include "app/EditorHierarchy.h"
+#include "app/EditorHistory.h"
 #include "app/EditorInspector.h"
 #include "app/EditorOptions.h"
 #include "app/EditorReference.h"
@@ -50,8 +51,9 @@ public:
     EditorRequests takeRequests();
     // A new scene is shown: no selection, no unsaved changes.
     void sceneLoaded();
-    // The scene was written to its file.
-    void sceneSaved() { mState.dirty = false; }
+    // The scene was written to its file: the current undo step is the saved one.
+    void sceneSaved() { mHistory.markSaved(mState); }
+    const EditorHistory& history() const { return mHistory; }
     bool dirty() const { return mState.dirty; }
     Entity selected() const { return mState.selected; }
     void setStatus(std::string status) { mState.status = std::move(status); }
@@ -69,6 +71,7 @@ private:
     Window* mWindow;
     bool mVisible = true;
     EditorState mState;
+    EditorHistory mHistory;
     EditorScript mScript;
     EditorSceneMenu mMenu;
     EditorStats mStats;

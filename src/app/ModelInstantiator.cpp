@@ -4,7 +4,7 @@
 #include "assets/GltfLoader.h"
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/render/RenderContext.h"
-#include "scene/SceneComponents.h"
+#include "scene/ModelNodes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,234 +18,55 @@ constexpr float kFramingFovDeg = 55.0f; // CameraSettings' default vertical fiel
 constexpr float kFramingFill = 0.7f;    // share of the view height the bounding sphere fills
 constexpr float kFramingYawDeg = 35.0f;
 constexpr float kFramingPitchDeg = -25.0f;
-constexpr float kMaxEmissive = 16.0f;
 
-// Triangles wound the other way: a mirroring world transform turns them back to counter-clockwise.
-MeshData reversedWinding(const MeshData& mesh) {
-    MeshData copy = mesh;
-    for (size_t i = 0; i + 2 < copy.indices.size(); i += 3) std::swap(copy.indices[i + 1], copy.indices[i + 2]);
-    return copy;
+// As addCameraAndSun(), with the orbit framing the model's bounds; aimSun() and the camera
+// controller fill in the transforms.
+Status cameraAndSun(const Model& model, const std::string& path, HierarchyContext& scene, LoadedScene& out) {
+    const glm::vec3 lo = model.boundsMin, hi = model.boundsMax;
+    float radius = 0.5f * glm::length(hi - lo);
+    if (!std::isfinite(radius) || radius <= 0.0f) radius = 1.0f;
+    // The sphere's silhouette half-angle a obeys sin(a) = radius / distance, and its image
+    // half-height tan(a) is kFramingFill of the view's tan(fov / 2).
+    const float halfFov = glm::radians(kFramingFovDeg) * 0.5f;
+    const float silhouette = std::atan(kFramingFill * std::tan(halfFov));
+    out.focus = 0.5f * (lo + hi);
+    out.boundsMin = lo;
+    out.boundsMax = hi;
+    out.distance = radius / std::sin(silhouette);
+    out.yawDeg = kFramingYawDeg;
+    out.pitchDeg = kFramingPitchDeg;
+
+    out.camera = scene.createEntity("Camera");
+    if (!out.camera) return Error{"model '" + path + "': too many entities"};
+    out.entities.push_back(out.camera);
+    scene.add(out.camera, Transform{});
+    // Depth range scaled to the model, far enough for the orbit camera to zoom well out.
+    scene.add(out.camera, Camera{.verticalFovRad = glm::radians(kFramingFovDeg),
+                                 .nearPlane = std::max(radius * 0.01f, 1e-4f),
+                                 .farPlane = std::max((out.distance + radius) * 20.0f, 500.0f)});
+    out.sun = scene.createEntity("Sun");
+    if (!out.sun) return Error{"model '" + path + "': too many entities"};
+    out.entities.push_back(out.sun);
+    scene.add(out.sun, Transform{});
+    scene.add(out.sun, Light{.type = LightType::Directional});
+    return {};
 }
-
-// Everything one build creates goes into `out` at once, so that a failure releases exactly it.
-class ModelBuild {
-public:
-    ModelBuild(std::shared_ptr<const Model> model, const std::string& path, HierarchyContext& scene,
-               RenderContext& render, LoadedScene& out)
-        : mShared(std::move(model)), mModel(*mShared), mPath(path), mScene(scene), mRender(render), mOut(out) {}
-
-    Status run() {
-        mTextures.resize(mModel.textures.size());
-        mMaterials.resize(mModel.materials.size());
-        for (bool mirrored : {false, true}) {
-            mMeshes[size_t(mirrored)].resize(mModel.meshes.size());
-            for (size_t m = 0; m < mModel.meshes.size(); ++m)
-                mMeshes[size_t(mirrored)][m].resize(mModel.meshes[m].primitives.size());
-        }
-        mNodes.reserve(mModel.nodes.size());
-        for (size_t i = 0; i < mModel.nodes.size(); ++i)
-            if (Status s = node(i); !s) return s;
-        if (Status s = cameraAndSun(); !s) return s;
-        mOut.name = mPath;
-        return {};
-    }
-
-private:
-    struct NodeState {
-        Entity entity;
-        bool mirrored = false; // the world transform has a negative determinant
-    };
-
-    Error error(const std::string& what) const { return Error{"model '" + mPath + "': " + what}; }
-
-    Result<Entity> entity(const std::string& name) {
-        const Entity e = mScene.createEntity(name);
-        if (!e) return error("too many entities");
-        mOut.entities.push_back(e);
-        return e;
-    }
-
-    Result<TextureHandle> texture(int index) {
-        if (index < 0 || size_t(index) >= mTextures.size()) return TextureHandle{};
-        TextureHandle& slot = mTextures[size_t(index)];
-        if (slot) return slot;
-        const ModelTexture& t = mModel.textures[size_t(index)];
-        const std::string name = t.name.empty() ? "model.texture." + std::to_string(index) : t.name;
-        auto handle = mRender.createTexture(t.image, t.srgb, name);
-        if (!handle) return error("textures[" + std::to_string(index) + "]: " + handle.error().message);
-        mOut.textures.push_back(*handle);
-        slot = *handle;
-        return slot;
-    }
-
-    Result<MaterialHandle> material(int index) {
-        if (index >= int(mMaterials.size())) index = -1;
-        MaterialHandle& slot = index >= 0 ? mMaterials[size_t(index)] : mDefaultMaterial;
-        if (slot) return slot;
-        const ModelMaterial& m = index >= 0 ? mModel.materials[size_t(index)] : mDefaultModelMaterial;
-        MaterialDesc desc = modelMaterialDesc(m);
-        if (desc.name.empty()) desc.name = index >= 0 ? "model.material." + std::to_string(index) : "model.default";
-        const std::pair<int, TextureHandle*> maps[] = {{m.baseColorTexture, &desc.albedoTexture},
-                                                        {m.normalTexture, &desc.normalTexture},
-                                                        {m.metallicRoughnessTexture, &desc.metalRoughnessTexture},
-                                                        {m.emissiveTexture, &desc.emissiveTexture},
-                                                        {m.occlusionTexture, &desc.occlusionTexture}};
-        for (const auto& [textureIndex, target] : maps) {
-            auto t = texture(textureIndex);
-            if (!t) return t.error();
-            *target = *t;
-        }
-        auto handle = mRender.createMaterial(desc);
-        if (!handle) return error(handle.error().message);
-        mOut.materials.push_back(*handle);
-        slot = *handle;
-        return slot;
-    }
-
-    // The scene shader lights back-facing fragments with the negated normal, so flipping the cull
-    // mode of a mirrored draw would light it from the inside: its mesh is rewound instead.
-    Result<MeshHandle> mesh(size_t meshIndex, size_t primitive, bool mirrored) {
-        MeshHandle& slot = mMeshes[size_t(mirrored)][meshIndex][primitive];
-        if (slot) return slot;
-        const ModelMesh& m = mModel.meshes[meshIndex];
-        const std::string name = "model." + (m.name.empty() ? std::to_string(meshIndex) : m.name) + "." +
-                                 std::to_string(primitive) + (mirrored ? ".mirrored" : "");
-        const MeshData& data = m.primitives[primitive].mesh;
-        auto handle = mirrored ? mRender.createMesh(reversedWinding(data), name) : mRender.createMesh(data, name);
-        if (!handle) return error(handle.error().message);
-        mOut.meshes.push_back(*handle);
-        slot = *handle;
-        return slot;
-    }
-
-    Status draw(Entity e, size_t meshIndex, size_t primitive, bool mirrored) {
-        auto m = mesh(meshIndex, primitive, mirrored);
-        if (!m) return m.error();
-        auto mat = material(mModel.meshes[meshIndex].primitives[primitive].material);
-        if (!mat) return mat.error();
-        mScene.add(e, Render{.mesh = *m, .material = *mat});
-        mScene.add(e, SceneModelPrimitive{.model = mShared, .mesh = uint32_t(meshIndex),
-                                          .primitive = uint32_t(primitive), .mirrored = mirrored});
-        return {};
-    }
-
-    Status node(size_t index) {
-        const ModelNode& n = mModel.nodes[index];
-        const std::string name = n.name.empty() ? "node " + std::to_string(index) : n.name;
-        auto e = entity(name);
-        if (!e) return e.error();
-        mScene.add(*e, Transform{.position = n.translation, .rotation = n.rotation, .scale = n.scale});
-        NodeState state{.entity = *e, .mirrored = n.scale.x * n.scale.y * n.scale.z < 0.0f};
-        if (n.parent >= 0) {
-            const NodeState& parent = mNodes[size_t(n.parent)];
-            mScene.setParent(*e, parent.entity);
-            state.mirrored = state.mirrored != parent.mirrored;
-        }
-        mNodes.push_back(state);
-        if (n.mesh < 0) return {};
-
-        const size_t meshIndex = size_t(n.mesh);
-        std::vector<size_t> drawable;
-        const std::vector<ModelPrimitive>& primitives = mModel.meshes[meshIndex].primitives;
-        for (size_t p = 0; p < primitives.size(); ++p)
-            if (!primitives[p].mesh.indices.empty()) drawable.push_back(p);
-        if (drawable.size() == 1) return draw(*e, meshIndex, drawable[0], state.mirrored);
-        for (size_t p : drawable) {
-            auto child = entity(name + " primitive " + std::to_string(p));
-            if (!child) return child.error();
-            mScene.add(*child, Transform{});
-            mScene.setParent(*child, *e);
-            if (Status s = draw(*child, meshIndex, p, state.mirrored); !s) return s;
-        }
-        return {};
-    }
-
-    // As DemoScenes' cameraAndSun(), with the orbit framing Model's bounds; aimSun() and the
-    // camera controller fill in the transforms.
-    Status cameraAndSun() {
-        const glm::vec3 lo = mModel.boundsMin, hi = mModel.boundsMax;
-        float radius = 0.5f * glm::length(hi - lo);
-        if (!std::isfinite(radius) || radius <= 0.0f) radius = 1.0f;
-        // The sphere's silhouette half-angle a obeys sin(a) = radius / distance, and its image
-        // half-height tan(a) is kFramingFill of the view's tan(fov / 2).
-        const float halfFov = glm::radians(kFramingFovDeg) * 0.5f;
-        const float silhouette = std::atan(kFramingFill * std::tan(halfFov));
-        mOut.focus = 0.5f * (lo + hi);
-        mOut.boundsMin = lo;
-        mOut.boundsMax = hi;
-        mOut.distance = radius / std::sin(silhouette);
-        mOut.yawDeg = kFramingYawDeg;
-        mOut.pitchDeg = kFramingPitchDeg;
-
-        auto camera = entity("Camera");
-        if (!camera) return camera.error();
-        mOut.camera = *camera;
-        mScene.add(mOut.camera, Transform{});
-        // Depth range scaled to the model, far enough for the orbit camera to zoom well out.
-        mScene.add(mOut.camera, Camera{.verticalFovRad = glm::radians(kFramingFovDeg),
-                                       .nearPlane = std::max(radius * 0.01f, 1e-4f),
-                                       .farPlane = std::max((mOut.distance + radius) * 20.0f, 500.0f)});
-        auto sun = entity("Sun");
-        if (!sun) return sun.error();
-        mOut.sun = *sun;
-        mScene.add(mOut.sun, Transform{});
-        mScene.add(mOut.sun, Light{.type = LightType::Directional});
-        return {};
-    }
-
-    std::shared_ptr<const Model> mShared;
-    const Model& mModel;
-    const std::string& mPath;
-    HierarchyContext& mScene;
-    RenderContext& mRender;
-    LoadedScene& mOut;
-    const ModelMaterial mDefaultModelMaterial{.name = "model.default"}; // glTF's default material
-    std::vector<TextureHandle> mTextures;   // by Model texture; null until a material uses it
-    std::vector<MaterialHandle> mMaterials; // by Model material; null until a primitive uses it
-    MaterialHandle mDefaultMaterial;
-    std::vector<std::vector<MeshHandle>> mMeshes[2]; // [mirrored][mesh][primitive]
-    std::vector<NodeState> mNodes;
-};
 
 } // namespace
-
-// glTF's material as authored for PBR, and its metallic-roughness factors mapped onto Blinn-Phong
-// (blinnPhongFromMetalRoughness; with a metal-roughness texture material.glsl does the same per
-// pixel); emissiveFactor as the emitted colour. Textures are attached by the caller.
-MaterialDesc modelMaterialDesc(const ModelMaterial& material) {
-    MaterialDesc desc;
-    desc.name = material.name;
-    desc.baseColor = material.baseColorFactor;
-    desc.metallic = std::clamp(material.metallicFactor, 0.0f, 1.0f);
-    desc.roughness = std::clamp(material.roughnessFactor, 0.0f, 1.0f);
-    desc.occlusionStrength = std::clamp(material.occlusionStrength, 0.0f, 1.0f);
-    const BlinnPhongTerms terms = blinnPhongFromMetalRoughness(desc.metallic, desc.roughness);
-    desc.shininess = terms.shininess;
-    desc.specularStrength = terms.specularStrength;
-    desc.emissiveColor = glm::clamp(material.emissiveFactor, glm::vec3(0.0f), glm::vec3(kMaxEmissive));
-    desc.normalScale = material.normalScale;
-    // Blend keeps depth writes: scene.frag writes alpha 1 and the sky is drawn after the draws,
-    // so a blended surface without depth would be painted over wherever the sky is behind it.
-    if (material.alphaMode == AlphaMode::Blend) desc.blend = BlendMode::Alpha;
-    if (material.alphaMode == AlphaMode::Mask) {
-        desc.blend = BlendMode::Mask;
-        desc.alphaCutoff = material.alphaCutoff;
-    }
-    if (material.doubleSided) desc.cull = CullMode::None;
-    return desc;
-}
 
 Result<LoadedScene> instantiateModel(const std::string& path, HierarchyContext& scene, RenderContext& render,
                                      Log& log) {
     auto model = loadGltf(path);
     if (!model) return model.error();
     for (const std::string& w : model->warnings) log.warn("scene", w);
+    auto shared = std::make_shared<const Model>(std::move(*model));
     LoadedScene out;
-    ModelBuild build(std::make_shared<const Model>(std::move(*model)), path, scene, render, out);
-    if (Status s = build.run(); !s) {
+    if (Status s = instantiateModelNodes(shared, path, Entity{}, scene, render, out); !s) return s.error();
+    if (Status s = cameraAndSun(*shared, path, scene, out); !s) {
         releaseScene(out, scene, render);
         return s.error();
     }
+    out.name = path;
     return out;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include "app/DemoScenes.h"
+#include "scene/ModelNodes.h"
 #include "penumbra/core/Log.h"
 #include "penumbra/core/ModelData.h"
 #include "penumbra/core/Result.h"
@@ -11,10 +12,6 @@
 namespace penumbra {
 
 class RenderContext;
-
-// Today's Blinn-Phong parameters for a glTF metallic-roughness material, without its textures
-// (the caller attaches them). An approximation until physically based shading exists.
-MaterialDesc modelMaterialDesc(const ModelMaterial& material);
 
 // Loads the glTF model at `path` (loadGltf) and builds it as a scene: one entity per node with
 // its name, local transform and parent; one mesh per primitive; a "Camera" framing the model's

@@ -34,7 +34,7 @@ Result<LoadedScene> loadJson(const std::string& path, HierarchyContext& scene, R
     if (Status s = applySceneSettings(*description, registry, path); !s) return s.error();
     std::vector<TextureHandle> textures;
     auto loaded = instantiateScene(*description, fs::path(path).parent_path().string(), scene, render, log, textures);
-    if (!loaded) return loaded.error();
+    if (!loaded) return Error{path + ": " + loaded.error().message};
     loaded->textures = std::move(textures);
     source.path = path;
     source.description = std::move(*description);

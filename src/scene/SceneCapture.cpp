@@ -5,11 +5,39 @@
 #include "scene/SceneComponents.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
 namespace penumbra {
 namespace {
+
+// The entity with a SceneModel whose model made `e`, or null when `e` is not a model's node.
+Entity modelOwner(const HierarchyContext& h, Entity e) {
+    if (!h.has<SceneModelNode>(e)) return {};
+    for (Entity a = h.parent(e); a; a = h.parent(a)) {
+        if (h.has<SceneModel>(a)) return a;
+        if (!h.has<SceneModelNode>(a)) return {};
+    }
+    return {};
+}
+
+// The parent a saved entity is written under: model nodes stand for their model's entity.
+Entity savedParent(const HierarchyContext& h, Entity e) {
+    const Entity p = h.parent(e);
+    const Entity owner = modelOwner(h, p);
+    return owner ? owner : p;
+}
+
+std::string savedModelPath(const SceneModel& m, const std::string& saveDir) {
+    namespace fs = std::filesystem;
+    if (saveDir.empty() || m.resolved.empty() || fs::path(m.path).is_absolute()) return m.path;
+    std::error_code ec;
+    const fs::path resolved = fs::absolute(m.resolved, ec).lexically_normal();
+    const fs::path again = fs::absolute(fs::path(saveDir) / m.path, ec).lexically_normal();
+    return !ec && resolved == again ? m.path : resolved.string();
+}
 
 // Entities to write and the order to write them in (every parent before its children).
 class EntityOrder {
@@ -23,8 +51,10 @@ public:
             const Entity e = stack.back();
             stack.pop_back();
             if (e == loaded.camera || e == loaded.sun) continue;
-            walk.push_back(e);
-            mMembers.insert(e);
+            if (!modelOwner(scene, e)) {
+                walk.push_back(e);
+                mMembers.insert(e);
+            }
             const auto children = scene.children(e);
             for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
         }
@@ -43,7 +73,8 @@ private:
     void list(Entity e) {
         if (!mMembers.contains(e) || mIndex.contains(e)) return;
         std::vector<Entity> chain; // e and its unlisted ancestors, innermost first
-        for (Entity a = e; a && mMembers.contains(a) && !mIndex.contains(a); a = mScene.parent(a)) chain.push_back(a);
+        for (Entity a = e; a && mMembers.contains(a) && !mIndex.contains(a); a = savedParent(mScene, a))
+            chain.push_back(a);
         for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
             mIndex.emplace(*it, int(mOrder.size()));
             mOrder.push_back(*it);
@@ -56,11 +87,54 @@ private:
     std::vector<Entity> mOrder;
 };
 
+// The model nodes under a model's entity, in pre-order.
+std::vector<Entity> modelNodes(const HierarchyContext& h, Entity root) {
+    std::vector<Entity> out, stack;
+    const auto push = [&](Entity parent) {
+        const auto kids = h.children(parent);
+        for (auto it = kids.rbegin(); it != kids.rend(); ++it)
+            if (h.has<SceneModelNode>(*it)) stack.push_back(*it);
+    };
+    push(root);
+    while (!stack.empty()) {
+        const Entity e = stack.back();
+        stack.pop_back();
+        out.push_back(e);
+        push(e);
+    }
+    return out;
+}
+
+// What differs on a model node from what its model made; nothing when nothing does.
+std::optional<ModelNodeOverride> describeOverride(const HierarchyContext& h, Entity e,
+                                                  const std::unordered_map<MaterialHandle, int>& materialIndex) {
+    const SceneModelNode& node = *h.get<SceneModelNode>(e);
+    ModelNodeOverride o{.node = node.node, .primitive = node.primitive, .nodeName = node.name};
+    bool changed = false;
+    if (const Transform* t = h.get<Transform>(e);
+        t && (t->position != node.position || t->rotation != node.rotation || t->scale != node.scale)) {
+        o.transform = changed = true;
+        o.position = t->position;
+        o.rotation = t->rotation;
+        o.scale = t->scale;
+        const SceneRotationDegrees* degrees = h.get<SceneRotationDegrees>(e);
+        if (degrees && degrees->rotation == t->rotation) o.rotationDegrees = degrees->degrees;
+    }
+    const Render* r = h.get<Render>(e);
+    if (node.hasRender && !r) o.visible = false, changed = true;
+    if (r && h.has<SceneMaterial>(e)) {
+        if (const auto it = materialIndex.find(r->material); it != materialIndex.end()) o.material = it->second, changed = true;
+    }
+    if (r && !r->castShadows) o.castShadows = false, changed = true;
+    if (!changed) return std::nullopt;
+    return o;
+}
+
 } // namespace
 
 SceneDescription describeScene(const LoadedScene& loaded, const HierarchyContext& scene,
                                const CameraDescription& camera,
-                               std::vector<std::pair<std::string, std::string>> settings) {
+                               std::vector<std::pair<std::string, std::string>> settings, const std::string& saveDir) {
     SceneDescription out;
     out.name = loaded.name;
     out.quality = loaded.quality;
@@ -71,11 +145,16 @@ SceneDescription describeScene(const LoadedScene& loaded, const HierarchyContext
     // Material indices: loaded.materials order first, then first use.
     std::unordered_map<MaterialHandle, const SceneMaterial*> used;
     std::vector<MaterialHandle> firstUse;
-    for (Entity e : order.entities()) {
+    const auto use = [&](Entity e, bool modelNode) {
         const Render* r = scene.get<Render>(e);
         const SceneMaterial* m = scene.get<SceneMaterial>(e);
-        if (r && m && scene.has<ScenePrimitive>(e) && used.emplace(r->material, m).second)
+        if (r && m && (modelNode || scene.has<ScenePrimitive>(e)) && used.emplace(r->material, m).second)
             firstUse.push_back(r->material);
+    };
+    for (Entity e : order.entities()) {
+        use(e, false);
+        if (scene.has<SceneModel>(e))
+            for (Entity n : modelNodes(scene, e)) use(n, true);
     }
     std::unordered_map<MaterialHandle, int> materialIndex;
     const auto addMaterial = [&](MaterialHandle h) {
@@ -90,21 +169,36 @@ SceneDescription describeScene(const LoadedScene& loaded, const HierarchyContext
     for (Entity e : order.entities()) {
         EntityDescription d;
         d.name = std::string(scene.name(e));
-        d.parent = order.indexOf(scene.parent(e));
+        d.parent = order.indexOf(savedParent(scene, e));
         if (const Transform* t = scene.get<Transform>(e)) {
             d.position = t->position;
             d.rotation = t->rotation;
             d.scale = t->scale;
             const SceneRotationDegrees* degrees = scene.get<SceneRotationDegrees>(e);
             if (degrees && degrees->rotation == t->rotation) d.rotationDegrees = degrees->degrees;
+        } else {
+            d.hasTransform = false;
         }
-        if (const SceneModel* model = scene.get<SceneModel>(e)) d.model = model->path;
+        if (const SceneModel* model = scene.get<SceneModel>(e)) {
+            d.model = savedModelPath(*model, saveDir);
+            for (Entity n : modelNodes(scene, e)) {
+                std::optional<ModelNodeOverride> o = describeOverride(scene, n, materialIndex);
+                if (o) d.overrides.push_back(std::move(*o));
+            }
+        }
+        if (const Light* l = scene.get<Light>(e))
+            d.light = LightDescription{.type = LightKind(int(l->type)), .color = l->color, .intensity = l->intensity,
+                                       .range = l->range, .innerConeRadians = l->innerConeRad,
+                                       .outerConeRadians = l->outerConeRad};
+        if (const Camera* c = scene.get<Camera>(e))
+            d.camera = CameraComponentDescription{.verticalFovRadians = c->verticalFovRad, .nearPlane = c->nearPlane,
+                                                  .farPlane = c->farPlane};
         if (const Render* r = scene.get<Render>(e)) {
             d.castShadows = r->castShadows;
             if (const ScenePrimitive* p = scene.get<ScenePrimitive>(e)) {
                 d.primitive = p->desc;
                 if (const auto it = materialIndex.find(r->material); it != materialIndex.end()) d.material = it->second;
-            } else if (d.model.empty()) {
+            } else if (!scene.has<SceneModel>(e) && !scene.has<SceneModelNode>(e)) {
                 out.warnings.push_back("entity '" + d.name +
                                        "': its mesh was not made from a primitive and is not saved");
             }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-#include "app/DemoScenes.h"
+#include "scene/LoadedScene.h"
 #include "penumbra/core/SceneDescription.h"
 #include "penumbra/hierarchy/HierarchyContext.h"
 
@@ -21,8 +21,16 @@ namespace penumbra {
 // default material). What cannot be written lands in `warnings`, one line per entity: a Render
 // mesh that was not made from a primitive (built-in C++ scenes, glTF nodes) is dropped, and
 // the entity is written with its transform only.
+// Light and Camera components are written (not those of loaded.camera and loaded.sun). An entity
+// with a SceneModel is written with its model path and, for each of its SceneModelNode
+// descendants whose transform, material, Render or castShadows differ from what the model made,
+// one override; those descendants are not written as entities, and any other entity placed under
+// one of them is written under the model's entity instead. A relative model path is kept when it
+// names the same file from `saveDir` (the folder the file goes to; empty: as loaded), else the
+// resolved path is written.
 SceneDescription describeScene(const LoadedScene& loaded, const HierarchyContext& scene,
                                const CameraDescription& camera,
-                               std::vector<std::pair<std::string, std::string>> settings);
+                               std::vector<std::pair<std::string, std::string>> settings,
+                               const std::string& saveDir = {});
 
 } // namespace penumbra

@@ -29,9 +29,28 @@ struct SceneMaterial {
     TextureHandle albedo;
 };
 
-// The glTF model path the entity names (loaded or not).
+// The glTF model a scene file's `model` entry loaded under this entity: the path as the file
+// wrote it (relative to the scene file's folder, or absolute) and as it was opened. Its nodes
+// are the entity's SceneModelNode descendants.
 struct SceneModel {
     std::string path;
+    std::string resolved;
+};
+
+// An entity made from a model's node (instantiateModelNodes): glTF node `node`, or with
+// primitive >= 0 the child made for that primitive of the node's mesh; the local transform the
+// model gives it, and the Render it was built with (`hasRender`), so that edits can be told
+// apart from the model and a hidden mesh can be shown again.
+struct SceneModelNode {
+    uint32_t node = 0;
+    int primitive = -1;
+    std::string name;
+    glm::vec3 position{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+    bool hasRender = false;
+    MeshHandle mesh;
+    MaterialHandle material;
 };
 
 // The glTF primitive behind an entity's Render::mesh and Render::material (instantiateModel):

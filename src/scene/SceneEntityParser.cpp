@@ -53,9 +53,18 @@ Status parseHeightFunction(JsonObjectReader& primitive, HeightFunctionDescriptio
     return {};
 }
 
-Status parseTransform(JsonObjectReader& entity, EntityDescription& out, JsonDiagnostics& diag) {
+// `Out` has position, rotation, rotationDegrees and scale (EntityDescription, ModelNodeOverride).
+template <class Out>
+Status parseTransform(JsonObjectReader& entity, Out& out, JsonDiagnostics& diag, bool* present = nullptr) {
     const Json* value = entity.take("transform");
     if (!value) return {};
+    if constexpr (requires { out.hasTransform; }) {
+        if (value->is_null()) {
+            out.hasTransform = false;
+            return {};
+        }
+    }
+    if (present) *present = true;
     auto r = JsonObjectReader::open(*value, entity.pointerOf("transform"), diag);
     if (!r) return r.error();
     JsonObjectReader& t = *r;
@@ -82,6 +91,86 @@ Status parseTransform(JsonObjectReader& entity, EntityDescription& out, JsonDiag
         PENUMBRA_SCENE_CHECK(t.readVec3("scale", out.scale, NumberRange::positive()));
     }
     t.finish();
+    return {};
+}
+
+Status parseLight(JsonObjectReader& entity, std::optional<LightDescription>& out, JsonDiagnostics& diag) {
+    const Json* value = entity.take("light");
+    if (!value) return {};
+    auto r = JsonObjectReader::open(*value, entity.pointerOf("light"), diag);
+    if (!r) return r.error();
+    JsonObjectReader& l = *r;
+    LightDescription light;
+    if (!l.take("type")) return l.missing("type");
+    size_t type = 0;
+    PENUMBRA_SCENE_CHECK(l.readChoice("type", kLightKindNames, type));
+    light.type = static_cast<LightKind>(type);
+    const NumberRange value01 = NumberRange::between(0.0, kMaxLightValue);
+    PENUMBRA_SCENE_CHECK(l.readVec3("color", light.color, value01));
+    PENUMBRA_SCENE_CHECK(l.readFloat("intensity", light.intensity, value01));
+    PENUMBRA_SCENE_CHECK(l.readFloat("range", light.range, value01));
+    const NumberRange cone = NumberRange::between(0.0, kMaxConeRadians);
+    PENUMBRA_SCENE_CHECK(l.readFloat("innerConeRadians", light.innerConeRadians, cone));
+    PENUMBRA_SCENE_CHECK(l.readFloat("outerConeRadians", light.outerConeRadians, cone));
+    l.finish();
+    out = light;
+    return {};
+}
+
+Status parseCameraComponent(JsonObjectReader& entity, std::optional<CameraComponentDescription>& out,
+                            JsonDiagnostics& diag) {
+    const Json* value = entity.take("camera");
+    if (!value) return {};
+    auto r = JsonObjectReader::open(*value, entity.pointerOf("camera"), diag);
+    if (!r) return r.error();
+    JsonObjectReader& c = *r;
+    CameraComponentDescription camera;
+    PENUMBRA_SCENE_CHECK(c.readFloat("verticalFovRadians", camera.verticalFovRadians, NumberRange{0.0, 3.14159, true}));
+    PENUMBRA_SCENE_CHECK(c.readFloat("near", camera.nearPlane, NumberRange::positive(1.0e6)));
+    PENUMBRA_SCENE_CHECK(c.readFloat("far", camera.farPlane, NumberRange::positive(1.0e7)));
+    if (!(camera.farPlane > camera.nearPlane)) return c.error("far", "expected a far plane beyond the near plane");
+    c.finish();
+    out = camera;
+    return {};
+}
+
+Status parseOverrides(JsonObjectReader& entity, std::vector<ModelNodeOverride>& out, size_t materialCount,
+                      JsonDiagnostics& diag) {
+    const Json* list = entity.take("overrides");
+    if (!list) return {};
+    if (!list->is_array() || list->size() > kMaxModelOverrides)
+        return entity.error("overrides", "expected an array of at most " + std::to_string(kMaxModelOverrides) +
+                                             " node overrides, got " + describeJson(*list));
+    for (size_t i = 0; i < list->size(); ++i) {
+        auto r = JsonObjectReader::open((*list)[i], childPointer(entity.pointerOf("overrides"), i), diag);
+        if (!r) return r.error();
+        JsonObjectReader& o = *r;
+        ModelNodeOverride item;
+        if (!o.take("node")) return o.missing("node");
+        PENUMBRA_SCENE_CHECK(o.readUint("node", item.node, 0, uint32_t(kMaxSceneEntities)));
+        PENUMBRA_SCENE_CHECK(o.readInt("primitive", item.primitive, -1, 1 << 20));
+        PENUMBRA_SCENE_CHECK(o.readString("nodeName", item.nodeName));
+        PENUMBRA_SCENE_CHECK(parseTransform(o, item, diag, &item.transform));
+        if (const Json* material = o.take("material")) {
+            int64_t m = -1;
+            if (!readInteger(*material, o.pointerOf("material"), -1, int64_t(materialCount) - 1, m, diag))
+                return o.error("material", indexExpectation("a material", materialCount) + ", got " +
+                                               describeJson(*material));
+            item.material = int(m);
+        }
+        if (o.take("visible")) {
+            bool visible = true;
+            PENUMBRA_SCENE_CHECK(o.readBool("visible", visible));
+            item.visible = visible;
+        }
+        if (o.take("castShadows")) {
+            bool cast = true;
+            PENUMBRA_SCENE_CHECK(o.readBool("castShadows", cast));
+            item.castShadows = cast;
+        }
+        o.finish();
+        out.push_back(std::move(item));
+    }
     return {};
 }
 
@@ -157,6 +246,11 @@ Result<EntityDescription> parseEntity(const Json& value, const std::string& poin
         out.material = int(m);
     }
     PENUMBRA_SCENE_CHECK(e.readBool("castShadows", out.castShadows));
+    PENUMBRA_SCENE_CHECK(parseLight(e, out.light, diag));
+    PENUMBRA_SCENE_CHECK(parseCameraComponent(e, out.camera, diag));
+    PENUMBRA_SCENE_CHECK(parseOverrides(e, out.overrides, materialCount, diag));
+    if (!out.overrides.empty() && out.model.empty())
+        return e.error("overrides", "node overrides need a \"model\" on the same entity");
     e.finish();
     return out;
 }

@@ -3,10 +3,14 @@
 
 #include "penumbra/hierarchy/Components.h"
 #include "penumbra/render/RenderContext.h"
+#include "assets/GltfLoader.h"
+#include "scene/ModelNodes.h"
 #include "scene/PrimitiveMesh.h"
 #include "scene/SceneComponents.h"
 #include "scene/SceneNames.h"
 
+#include <map>
+#include <memory>
 #include <unordered_map>
 
 namespace penumbra {
@@ -110,11 +114,16 @@ private:
         if (!entity) return error(pointer, "too many entities");
         mOut.entities.push_back(entity);
         mCreated.push_back(entity);
-        mScene.add(entity, Transform{.position = e.position, .rotation = entityRotation(e), .scale = e.scale});
+        if (e.hasTransform)
+            mScene.add(entity, Transform{.position = e.position, .rotation = entityRotation(e), .scale = e.scale});
         if (e.parent >= 0) mScene.setParent(entity, mCreated[size_t(e.parent)]);
-        if (e.rotationDegrees)
+        if (e.rotationDegrees && e.hasTransform)
             mScene.add(entity, SceneRotationDegrees{.degrees = *e.rotationDegrees, .rotation = entityRotation(e)});
-        if (!e.model.empty()) mScene.add(entity, SceneModel{.path = e.model});
+        if (e.light) mScene.add(entity, lightComponent(*e.light));
+        if (e.camera)
+            mScene.add(entity, Camera{.verticalFovRad = e.camera->verticalFovRadians,
+                                      .nearPlane = e.camera->nearPlane,
+                                      .farPlane = e.camera->farPlane});
         if (e.primitive) {
             auto m = mesh(*e.primitive, pointer + "/primitive");
             if (!m) return m.error();
@@ -127,9 +136,73 @@ private:
             if (e.material >= 0)
                 mScene.add(entity, SceneMaterial{.desc = mDesc.materials[size_t(e.material)],
                                                  .albedo = mAlbedos[size_t(e.material)]});
-        } else if (!e.model.empty()) {
-            mLog.warn("scene", "scene '" + mDesc.name + "': " + pointer + ": model '" + e.model +
-                                   "' not loaded (glTF models are not supported here yet); the entity has no mesh");
+        }
+        if (!e.model.empty()) return model(e, entity, pointer);
+        return {};
+    }
+
+    static Light lightComponent(const LightDescription& l) {
+        return Light{.type = LightType(int(l.type)), .color = l.color, .intensity = l.intensity, .range = l.range,
+                     .innerConeRad = l.innerConeRadians, .outerConeRad = l.outerConeRadians};
+    }
+
+    // The model's nodes under `entity`, then the file's overrides on them.
+    Status model(const EntityDescription& e, Entity entity, const std::string& pointer) {
+        const std::string resolved = resolvePath(mBaseDir, e.model);
+        const std::string where = pointer + " ('" + e.name + "')";
+        std::shared_ptr<const Model>& cached = mModelCache[resolved];
+        if (!cached) {
+            auto loaded = loadGltf(resolved);
+            if (!loaded) return error(where + "/model", loaded.error().message);
+            for (const std::string& w : loaded->warnings) mLog.warn("scene", w);
+            cached = std::make_shared<const Model>(std::move(*loaded));
+        }
+        mScene.add(entity, SceneModel{.path = e.model, .resolved = resolved});
+        if (Status s = instantiateModelNodes(cached, e.model, entity, mScene, mRender, mOut); !s)
+            return error(where + "/model", s.error().message);
+        std::map<std::pair<uint32_t, int>, Entity> byNode;
+        std::vector<Entity> stack{entity};
+        while (!stack.empty()) {
+            const Entity at = stack.back();
+            stack.pop_back();
+            if (const SceneModelNode* n = mScene.get<SceneModelNode>(at)) byNode.emplace(std::pair(n->node, n->primitive), at);
+            for (Entity c : mScene.children(at))
+                if (mScene.has<SceneModelNode>(c)) stack.push_back(c);
+        }
+        for (size_t i = 0; i < e.overrides.size(); ++i) {
+            const ModelNodeOverride& o = e.overrides[i];
+            const std::string at = where + "/overrides/" + std::to_string(i);
+            const auto it = byNode.find({o.node, o.primitive});
+            const SceneModelNode* node = it == byNode.end() ? nullptr : mScene.get<SceneModelNode>(it->second);
+            if (!node || (!o.nodeName.empty() && node->name != o.nodeName)) {
+                mLog.warn("scene", "scene '" + mDesc.name + "': " + at + ": model '" + e.model +
+                                       "' changed since the scene was saved: it has no node " +
+                                       std::to_string(o.node) + (o.primitive >= 0 ? " primitive " + std::to_string(o.primitive) : "") +
+                                       " named '" + o.nodeName + "'; this override is skipped");
+                continue;
+            }
+            if (Status s = applyOverride(o, it->second, at); !s) return s;
+        }
+        return {};
+    }
+
+    Status applyOverride(const ModelNodeOverride& o, Entity e, const std::string& pointer) {
+        if (o.transform) {
+            const glm::quat rotation = o.rotationDegrees ? glm::quat(glm::radians(*o.rotationDegrees))
+                                                         : entityRotation(EntityDescription{.rotation = o.rotation});
+            mScene.add(e, Transform{.position = o.position, .rotation = rotation, .scale = o.scale});
+            if (o.rotationDegrees) mScene.add(e, SceneRotationDegrees{.degrees = *o.rotationDegrees, .rotation = rotation});
+        }
+        Render* r = mScene.get<Render>(e);
+        if (o.material >= 0 && r) {
+            if (o.material >= int(mMaterials.size())) return error(pointer + "/material", "no such material");
+            r->material = mMaterials[size_t(o.material)];
+            mScene.add(e, SceneMaterial{.desc = mDesc.materials[size_t(o.material)], .albedo = mAlbedos[size_t(o.material)]});
+        }
+        if (o.castShadows && r) r->castShadows = *o.castShadows;
+        if (o.visible && !*o.visible && r) {
+            mScene.remove<Render>(e);
+            mScene.remove<SceneMaterial>(e);
         }
         return {};
     }
@@ -148,6 +221,7 @@ private:
     std::vector<TextureHandle> mTextures;
     std::unordered_map<std::string, TextureHandle> mTextureCache;
     std::unordered_map<std::string, MeshHandle> mMeshCache;
+    std::unordered_map<std::string, std::shared_ptr<const Model>> mModelCache;
 };
 
 } // namespace

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-#include "app/DemoScenes.h"
+#include "scene/LoadedScene.h"
 #include "penumbra/core/Log.h"
 #include "penumbra/core/Result.h"
 #include "penumbra/core/SceneDescription.h"

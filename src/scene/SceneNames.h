@@ -11,5 +11,6 @@ inline constexpr std::array<std::string_view, 5> kPrimitiveKindNames{"cube", "sp
 inline constexpr std::array<std::string_view, 3> kCullNames{"back", "none", "front"};
 inline constexpr std::array<std::string_view, 3> kBlendNames{"opaque", "alpha", "mask"};
 inline constexpr std::array<std::string_view, 2> kHeightFunctionNames{"flat", "waves"};
+inline constexpr std::array<std::string_view, 3> kLightKindNames{"directional", "point", "spot"};
 
 } // namespace penumbra

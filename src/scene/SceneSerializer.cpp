@@ -113,10 +113,8 @@ Json materialJson(const MaterialDescription& m) {
     return out;
 }
 
-Json entityJson(const EntityDescription& e) {
-    Json out = Json::object();
-    out["name"] = e.name;
-    if (e.parent >= 0) out["parent"] = e.parent;
+template <class T>
+Json transformJson(const T& e) {
     Json transform = Json::object();
     transform["position"] = vec(e.position);
     if (e.rotationDegrees) {
@@ -126,11 +124,48 @@ Json entityJson(const EntityDescription& e) {
         transform["rotation"] = numbers(q, 4);
     }
     transform["scale"] = vec(e.scale);
-    out["transform"] = std::move(transform);
+    return transform;
+}
+
+Json overrideJson(const ModelNodeOverride& o) {
+    Json out = Json::object();
+    out["node"] = o.node;
+    if (o.primitive >= 0) out["primitive"] = o.primitive;
+    if (!o.nodeName.empty()) out["nodeName"] = o.nodeName;
+    if (o.transform) out["transform"] = transformJson(o);
+    if (o.material >= 0) out["material"] = o.material;
+    if (o.visible) out["visible"] = *o.visible;
+    if (o.castShadows) out["castShadows"] = *o.castShadows;
+    return out;
+}
+
+Json entityJson(const EntityDescription& e) {
+    Json out = Json::object();
+    out["name"] = e.name;
+    if (e.parent >= 0) out["parent"] = e.parent;
+    out["transform"] = e.hasTransform ? transformJson(e) : Json(nullptr);
     if (e.primitive) out["primitive"] = primitiveJson(*e.primitive);
     if (!e.model.empty()) out["model"] = e.model;
     if (e.material >= 0) out["material"] = e.material;
     if (!e.castShadows) out["castShadows"] = false;
+    if (e.light) {
+        const LightDescription& l = *e.light;
+        out["light"] = Json{{"type", std::string(kLightKindNames[size_t(l.type)])},
+                            {"color", vec(l.color)},
+                            {"intensity", number(l.intensity)},
+                            {"range", number(l.range)},
+                            {"innerConeRadians", number(l.innerConeRadians)},
+                            {"outerConeRadians", number(l.outerConeRadians)}};
+    }
+    if (e.camera)
+        out["camera"] = Json{{"verticalFovRadians", number(e.camera->verticalFovRadians)},
+                             {"near", number(e.camera->nearPlane)},
+                             {"far", number(e.camera->farPlane)}};
+    if (!e.model.empty() && !e.overrides.empty()) {
+        Json overrides = Json::array();
+        for (const ModelNodeOverride& o : e.overrides) overrides.push_back(overrideJson(o));
+        out["overrides"] = std::move(overrides);
+    }
     return out;
 }
 

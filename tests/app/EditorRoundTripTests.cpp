@@ -12,6 +12,8 @@
 #include "scene/SceneTestSupport.h"
 #include "support/HeadlessFixture.h"
 
+#include <algorithm>
+
 namespace penumbra {
 namespace {
 
@@ -100,12 +102,17 @@ TEST_F(SceneRoundTrip, EditsSurviveSaveAndLoad) {
 
     const size_t materials = mLoaded.materials.size();
     const MaterialHandle oldBlue = mScene.get<Render>(sphere)->material;
+    const size_t oldIndex =
+        size_t(std::find(mLoaded.materials.begin(), mLoaded.materials.end(), oldBlue) - mLoaded.materials.begin());
     MaterialDescription blue = mScene.get<SceneMaterial>(sphere)->desc;
     blue.baseColor = {0.1f, 0.9f, 0.2f};
     blue.shininess = 7.0f;
     ASSERT_TRUE(c.setMaterial(sphere, blue).ok());
     EXPECT_NE(mScene.get<Render>(sphere)->material, oldBlue) << "a new GPU material";
-    EXPECT_EQ(mLoaded.materials.size(), materials) << "the new material takes the old one's place";
+    EXPECT_EQ(mLoaded.materials.size(), materials + 1) << "the old one stays for undo until the scene goes";
+    EXPECT_EQ(mLoaded.materials[oldIndex], mScene.get<Render>(sphere)->material)
+        << "the new material takes the old one's place";
+    EXPECT_EQ(mLoaded.materials.back(), oldBlue);
 
     const Entity pillar = c.find("Pillar");
     auto copy = c.duplicate(pillar);

@@ -72,7 +72,16 @@ SceneDescription richScene() {
     terrain.primitive->sizeZ = 20.0f;
     terrain.primitive->height = {.name = "waves", .waves = {{1.2f, {9, 0}, {0, 7}}, {0.6f, {17, 17}, {0, 0}}}};
     EntityDescription model{.name = "model", .model = "models/x.gltf"};
-    d.entities = {root, child, cube, plane, quad, terrain, model};
+    model.overrides = {ModelNodeOverride{.node = 2, .nodeName = "arm", .transform = true, .position = {1, 0, 0},
+                                         .rotationDegrees = glm::vec3(0, 90, 0), .scale = {2, 2, 2}},
+                       ModelNodeOverride{.node = 3, .primitive = 1, .material = 1, .visible = false,
+                                         .castShadows = false}};
+    EntityDescription lamp{.name = "lamp", .parent = 0, .hasTransform = false};
+    lamp.light = LightDescription{.type = LightKind::Spot, .color = {1, 0.5f, 0.25f}, .intensity = 7.5f,
+                                  .range = 12, .innerConeRadians = 0.25f, .outerConeRadians = 0.625f};
+    EntityDescription eye{.name = "eye"};
+    eye.camera = CameraComponentDescription{.verticalFovRadians = 0.75f, .nearPlane = 0.125f, .farPlane = 250};
+    d.entities = {root, child, cube, plane, quad, terrain, model, lamp, eye};
     return d;
 }
 

@@ -15,6 +15,8 @@
 namespace penumbra {
 namespace {
 
+const std::string kAssimpModels = "/usr/share/assimp/models/glTF2/";
+
 std::string sceneFile(const std::string& name) { return std::string(PENUMBRA_RESOURCE_DIR) + "/scenes/" + name + ".json"; }
 
 // What one entity of a built scene looks like, for comparing two builds.
@@ -181,30 +183,67 @@ TEST_F(SceneInstantiation, MissingTextureFailsAndLeavesNothingBehind) {
     EXPECT_EQ(mScene.entityCount(), entities);
 }
 
-TEST_F(SceneInstantiation, ModelEntitiesAreKeptWithoutAMeshAndParentsApply) {
+TEST_F(SceneInstantiation, MissingOrBrokenModelsFailNamingTheEntityAndLeaveNothingBehind) {
     createRender(64, 64);
+    const Entity existing = mScene.createEntity("the current scene");
+    const size_t resources = mRender->liveResourceCount();
+    const size_t entities = mScene.entityCount();
+    for (const std::string& model : {std::string("robot.gltf"), kAssimpModels + "IndexOutOfRange/IndexOutOfRange.gltf"}) {
+        SceneDescription d;
+        d.name = "models";
+        d.entities = {EntityDescription{.name = "group", .position = {1, 2, 3}},
+                      EntityDescription{.name = "robot", .parent = 0, .model = model}};
+        d.entities[0].primitive = PrimitiveDescription{};
+        std::vector<TextureHandle> textures;
+        auto failed = instantiateScene(d, "/nonexistent-dir", mScene, *mRender, mLog, textures);
+        ASSERT_FALSE(failed.ok()) << model;
+        EXPECT_EQ(failed.error().message.rfind("scene 'models': /entities/1 ('robot')/model: ", 0), 0u)
+            << failed.error().message;
+        EXPECT_EQ(mRender->liveResourceCount(), resources) << model;
+        EXPECT_EQ(mScene.entityCount(), entities) << model;
+        EXPECT_TRUE(mScene.isAlive(existing));
+    }
+}
+
+TEST_F(SceneInstantiation, ModelsLoadUnderTheirEntityWithTheirOverrides) {
+    createRender(64, 64);
+    const size_t resources = mRender->liveResourceCount();
+    const size_t entities = mScene.entityCount();
     SceneDescription d;
     d.name = "models";
-    d.entities = {EntityDescription{.name = "group", .position = {1, 2, 3}},
-                  EntityDescription{.name = "model", .parent = 0, .model = "robot.gltf"},
-                  EntityDescription{.name = "child", .parent = 1, .scale = glm::vec3(2.0f)}};
-    d.entities[2].primitive = PrimitiveDescription{.kind = PrimitiveKind::Sphere};
+    d.materials = {MaterialDescription{.name = "green", .baseColor = {0.1f, 0.8f, 0.1f}}};
+    EntityDescription box{.name = "box", .position = {1, 2, 3}, .model = kAssimpModels + "BoxTextured-glTF/BoxTextured.gltf"};
+    // BoxTextured: node 0 (a Y-up to Z-up rotation) holds node 1, the mesh.
+    box.overrides = {ModelNodeOverride{.node = 1, .transform = true, .position = {0, 5, 0}, .material = 0},
+                     ModelNodeOverride{.node = 7, .nodeName = "gone", .visible = false}};
+    d.entities = {box, EntityDescription{.name = "after", .parent = 0}};
     const uint64_t warnings = mLog.count(LogLevel::Warning);
     std::vector<TextureHandle> textures;
     auto loaded = instantiateScene(d, "", mScene, *mRender, mLog, textures);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-    EXPECT_EQ(mLog.count(LogLevel::Warning), warnings + 1);
-    ASSERT_EQ(loaded->entities.size(), 5u); // three, then Camera and Sun
-    const Entity group = loaded->entities[0], model = loaded->entities[1], child = loaded->entities[2];
-    EXPECT_FALSE(mScene.has<Render>(model));
-    EXPECT_TRUE(mScene.has<Render>(child));
-    EXPECT_EQ(mScene.parent(model), group);
-    EXPECT_EQ(mScene.parent(child), model);
-    EXPECT_EQ(mScene.name(loaded->entities[3]), "Camera");
-    EXPECT_EQ(mScene.name(loaded->entities[4]), "Sun");
-    EXPECT_EQ(loaded->materials.size(), 1u) << "the default material";
+    EXPECT_EQ(mLog.count(LogLevel::Warning), warnings + 1) << "the override of a node the model does not have";
+    const Entity root = loaded->entities[0];
+    ASSERT_TRUE(mScene.has<SceneModel>(root));
+    EXPECT_FALSE(mScene.has<SceneModelNode>(root));
+    std::vector<Entity> nodes;
+    for (Entity e : loaded->entities)
+        if (mScene.has<SceneModelNode>(e)) nodes.push_back(e);
+    ASSERT_EQ(nodes.size(), 2u);
+    EXPECT_EQ(mScene.parent(nodes[0]), root);
+    EXPECT_EQ(mScene.parent(nodes[1]), nodes[0]);
+    const Entity after = loaded->entities.back() == loaded->sun ? loaded->entities[loaded->entities.size() - 3] : Entity{};
+    EXPECT_EQ(mScene.name(after), "after");
+    EXPECT_EQ(mScene.parent(after), root);
+    ASSERT_TRUE(mScene.has<Render>(nodes[1]));
+    EXPECT_EQ(mScene.get<Transform>(nodes[1])->position, glm::vec3(0, 5, 0));
+    ASSERT_TRUE(mScene.has<SceneMaterial>(nodes[1]));
+    EXPECT_EQ(mScene.get<SceneMaterial>(nodes[1])->desc.name, "green");
+    EXPECT_EQ(mScene.get<Render>(nodes[1])->material, loaded->materials[0]);
+    renderOnce(loaded->camera, RenderSettings{}, {});
     releaseScene(*loaded, mScene, *mRender);
-    EXPECT_EQ(mScene.entityCount(), 0u);
+    for (TextureHandle t : textures) mRender->destroy(t);
+    EXPECT_EQ(mRender->liveResourceCount(), resources);
+    EXPECT_EQ(mScene.entityCount(), entities);
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -14,7 +15,8 @@ namespace penumbra {
 // The scene file format version this build writes and the newest it reads.
 // 2: materials are physically based (metallic, roughness, occlusion); version 1 files get the
 // roughness their shininess stands for.
-inline constexpr int kSceneFormatVersion = 2;
+// 3: `model` entries are loaded (with per-node `overrides`); entities carry `light` and `camera`.
+inline constexpr int kSceneFormatVersion = 3;
 
 enum class PrimitiveKind : uint8_t { Cube, Sphere, Plane, Quad, Heightmap };
 
@@ -75,6 +77,45 @@ struct MaterialDescription {
     bool operator==(const MaterialDescription&) const = default;
 };
 
+enum class LightKind : uint8_t { Directional, Point, Spot };
+
+// A light component (hierarchy Light); directional and spot lights shine along the entity's -Z.
+struct LightDescription {
+    LightKind type = LightKind::Point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 10.0f;
+    float innerConeRadians = 0.3f;
+    float outerConeRadians = 0.5f;
+    bool operator==(const LightDescription&) const = default;
+};
+
+// A camera component (hierarchy Camera) on an entity of the scene's own.
+struct CameraComponentDescription {
+    float verticalFovRadians = 1.04719755f; // 60 degrees
+    float nearPlane = 0.05f;
+    float farPlane = 500.0f;
+    bool operator==(const CameraComponentDescription&) const = default;
+};
+
+// What the editor changed on one entity that a `model` entry made: the model's node `node`
+// (glTF node index), or with primitive >= 0 the child entity made for that primitive of the
+// node's mesh. Unset fields keep what the model says.
+struct ModelNodeOverride {
+    uint32_t node = 0;
+    int primitive = -1;
+    std::string nodeName; // the node's name when saved; a mismatch on load skips the override
+    bool transform = false; // the fields below replace the node's local transform
+    glm::vec3 position{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    std::optional<glm::vec3> rotationDegrees;
+    glm::vec3 scale{1.0f};
+    int material = -1; // index into SceneDescription::materials; -1: the model's material
+    std::optional<bool> visible;     // false: the node's mesh is not drawn
+    std::optional<bool> castShadows;
+    bool operator==(const ModelNodeOverride&) const = default;
+};
+
 struct EntityDescription {
     std::string name;
     int parent = -1; // index into SceneDescription::entities, smaller than this entity's; -1: root
@@ -84,10 +125,14 @@ struct EntityDescription {
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     std::optional<glm::vec3> rotationDegrees; // Euler XYZ: about X first, then Y, then Z (fixed axes)
     glm::vec3 scale{1.0f};
+    bool hasTransform = true; // false ("transform": null): the entity has no Transform component
     std::optional<PrimitiveDescription> primitive;
-    std::string model; // glTF path relative to the scene file; carried, not loaded here
+    std::string model; // glTF path relative to the scene file (or absolute), loaded under the entity
+    std::vector<ModelNodeOverride> overrides; // only with `model`
     int material = -1; // index into SceneDescription::materials; -1: a default material
     bool castShadows = true;
+    std::optional<LightDescription> light;
+    std::optional<CameraComponentDescription> camera;
     bool operator==(const EntityDescription&) const = default;
 };
 
@@ -126,6 +171,8 @@ struct SceneDescription {
 inline glm::quat entityRotation(const EntityDescription& e) {
     if (e.rotationDegrees) return glm::quat(glm::radians(*e.rotationDegrees));
     const float length = glm::length(e.rotation);
+    // Unit to float precision already: kept bit for bit, so that a saved rotation loads unchanged.
+    if (std::abs(length - 1.0f) <= 4.0f * 1.1920929e-7f) return e.rotation;
     return length > 0.0f ? e.rotation / length : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
 }
 
