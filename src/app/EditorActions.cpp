@@ -39,11 +39,12 @@ CameraDescription EditorActions::describeCamera(const CameraController& camera, 
     return d;
 }
 
-SceneDescription EditorActions::describe(const EditorScene& scene, CameraDescription camera) const {
+SceneDescription EditorActions::describe(const EditorScene& scene, CameraDescription camera,
+                                         const std::string& saveDir) const {
     // The file accepts yaw in [-3600, 3600]; the controller's yaw grows without bound.
     camera.yawDeg = std::remainder(camera.yawDeg, 360.0f);
     camera.pitchDeg = std::clamp(camera.pitchDeg, -90.0f, 90.0f);
-    return describeScene(scene.loaded, scene.hierarchy, camera, changedSettings());
+    return describeScene(scene.loaded, scene.hierarchy, camera, changedSettings(), saveDir);
 }
 
 Result<std::string> EditorActions::saveRecovery(const RecoveryStore& store, const EditorScene& scene,
@@ -57,7 +58,9 @@ Result<std::string> EditorActions::saveRecovery(const RecoveryStore& store, cons
 
 Result<size_t> EditorActions::save(const std::string& path, const EditorScene& scene, SceneSource& source,
                                    CameraDescription camera) {
-    SceneDescription d = describe(scene, camera);
+    std::string dir = std::filesystem::path(path).parent_path().string();
+    if (dir.empty()) dir = ".";
+    SceneDescription d = describe(scene, camera, dir);
     for (const std::string& w : d.warnings) mLog.warn("scene", path + ": " + w);
     const size_t lost = d.warnings.size();
     d.warnings.clear();

@@ -38,7 +38,8 @@ public:
     std::vector<std::pair<std::string, std::string>> changedSettings() const;
 
 private:
-    SceneDescription describe(const EditorScene& scene, CameraDescription camera) const;
+    // `saveDir`: the folder the file goes to, for model paths (describeScene).
+    SceneDescription describe(const EditorScene& scene, CameraDescription camera, const std::string& saveDir = {}) const;
 
     Log& mLog;
     const ParameterRegistry& mRegistry;

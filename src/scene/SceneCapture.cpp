@@ -32,11 +32,16 @@ Entity savedParent(const HierarchyContext& h, Entity e) {
 
 std::string savedModelPath(const SceneModel& m, const std::string& saveDir) {
     namespace fs = std::filesystem;
-    if (saveDir.empty() || m.resolved.empty() || fs::path(m.path).is_absolute()) return m.path;
+    if (saveDir.empty() || m.resolved.empty()) return m.path;
     std::error_code ec;
     const fs::path resolved = fs::absolute(m.resolved, ec).lexically_normal();
-    const fs::path again = fs::absolute(fs::path(saveDir) / m.path, ec).lexically_normal();
-    return !ec && resolved == again ? m.path : resolved.string();
+    const fs::path dir = fs::absolute(saveDir, ec).lexically_normal();
+    if (ec) return m.path;
+    if (!fs::path(m.path).is_absolute() && (dir / m.path).lexically_normal() == resolved) return m.path;
+    // Inside the folder saved to: relative, so that the folder can move with its models.
+    const fs::path relative = resolved.lexically_relative(dir);
+    if (!relative.empty() && *relative.begin() != "..") return relative.string();
+    return resolved.string();
 }
 
 // Entities to write and the order to write them in (every parent before its children).

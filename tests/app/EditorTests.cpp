@@ -58,7 +58,7 @@ protected:
         EXPECT_TRUE(messages.empty()) << "validation messages:" << messages;
     }
 
-    void start(bool windowed) {
+    void start(bool windowed, uint32_t width = kHeadlessWidth, uint32_t height = kHeadlessHeight) {
         mLog.setEchoLevel(LogLevel::Warning);
         if (windowed) {
             auto xvfb = XvfbServer::start();
@@ -72,8 +72,8 @@ protected:
         bindSettings(mRegistry, mSettings, mCameraSettings);
         mEditor = std::make_unique<EditorUi>(mLog, mRegistry, mWindow.get());
         auto render = RenderContext::create({.window = mWindow.get(),
-                                             .width = kHeadlessWidth,
-                                             .height = kHeadlessHeight,
+                                             .width = width,
+                                             .height = height,
                                              .validation = true,
                                              .ui = true},
                                             mLog);
@@ -273,6 +273,81 @@ TEST_F(EditorSmokeTest, ScriptedEditsUnderXvfb) {
 TEST_F(EditorSmokeTest, ScriptedEditsHeadless) {
     ASSERT_NO_FATAL_FAILURE(start(false));
     editSaveAndCheck();
+}
+
+// Undo and redo through the script, as Edit > Undo / Redo: every kind of edit is one step, the
+// unsaved mark follows the history, a model load is undone and redone with its nodes.
+TEST_F(EditorSmokeTest, UndoAndRedoHeadless) {
+    ASSERT_NO_FATAL_FAILURE(start(false, 320, 200)); // small: about 40 frames are drawn
+    for (int i = 0; i < 2; ++i) ASSERT_TRUE(frame());
+    const Entity crate = find("Crate");
+    ASSERT_TRUE(crate);
+    const glm::vec3 cratePosition = mScene.get<Transform>(crate)->position;
+    const size_t entities = mScene.entityCount();
+    const std::string exposure = *mRegistry.get("post.exposure");
+    const std::string path = mDir.path() + "/undo.json";
+    const std::string box = "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf";
+    EXPECT_FALSE(mEditor->dirty());
+
+    mEditor->script()
+        .select("Crate")
+        .setPosition({4.0f, 1.0f, 4.0f})
+        .setParameter("post.exposure", "1.5")
+        .create(EditorShape::Sphere)
+        .rename("Ball")
+        .addComponent(EditorComponent::Light)
+        .select("Ground")
+        .addModel(box);
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    ASSERT_TRUE(mEditor->script().errors().empty()) << mEditor->script().errors().front();
+    const size_t edited = mScene.entityCount();
+    EXPECT_EQ(edited, entities + 1 + 1 + 2) << "a sphere, the model's entity and its two nodes";
+    EXPECT_TRUE(mEditor->dirty());
+    EXPECT_EQ(mEditor->history().steps(), 7u) << "the first state and six edits (selecting is none)";
+
+    mEditor->script().undo(); // the model
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_EQ(mScene.entityCount(), entities + 1);
+    EXPECT_FALSE(find("BoxTextured"));
+    mEditor->script().redo();
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_EQ(mScene.entityCount(), edited);
+    ASSERT_TRUE(find("BoxTextured"));
+    EXPECT_EQ(mScene.parent(find("BoxTextured")), find("Ground"));
+
+    // Save in the middle of the history: undoing back there clears the unsaved mark.
+    mEditor->script().undo().undo().saveAs(path);
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_FALSE(mEditor->dirty());
+    ASSERT_TRUE(find("Ball"));
+    EXPECT_FALSE(mScene.has<Light>(find("Ball")));
+    mEditor->script().undo();
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_TRUE(mEditor->dirty());
+    EXPECT_FALSE(find("Ball"));
+    mEditor->script().redo();
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_FALSE(mEditor->dirty()) << "back at the saved step";
+
+    mEditor->script().undo().undo().undo().undo();
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_EQ(mScene.get<Transform>(crate)->position, cratePosition) << "the very entity, moved back";
+    EXPECT_EQ(*mRegistry.get("post.exposure"), exposure);
+    EXPECT_EQ(mScene.entityCount(), entities);
+    EXPECT_TRUE(mEditor->dirty()) << "the file holds the later state";
+    mEditor->script().undo();
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_EQ(mEditor->script().errors().size(), 1u) << "nothing left to undo";
+
+    // A new edit drops the steps that could be redone.
+    mEditor->script().select("Crate").setScale({1.0f, 3.0f, 1.0f}).redo();
+    ASSERT_NO_FATAL_FAILURE(runScript());
+    EXPECT_EQ(mEditor->script().errors().size(), 2u) << "nothing left to redo";
+    EXPECT_EQ(mEditor->history().steps(), 2u);
+    ASSERT_TRUE(frame({.display = true, .includeUi = true}));
+    const char* out = std::getenv("PENUMBRA_TEST_OUT");
+    EXPECT_TRUE(writePng(std::string(out && *out ? out : "/tmp") + "/editor-undo.png", mRender->capturedDisplay()));
+    EXPECT_EQ(mRender->validationMessageCount(), 0u);
 }
 
 } // namespace
