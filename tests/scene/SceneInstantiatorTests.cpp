@@ -4,6 +4,7 @@
 #include "app/CameraController.h"
 #include "app/DemoScenes.h"
 #include "scene/PrimitiveMesh.h"
+#include "scene/SceneComponents.h"
 #include "scene/SceneFile.h"
 #include "scene/SceneInstantiator.h"
 #include "scene/SceneTestSupport.h"
