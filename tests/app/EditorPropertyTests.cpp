@@ -343,5 +343,38 @@ TEST_F(EditorProperty, UndoWalksBackEveryStepAndRedoForward) {
     }
 }
 
+// A scene file whose model is missing, malformed or changed: a missing or malformed one refuses
+// the file, naming it and the entity, and loads nothing; a changed one loads with its stale
+// overrides skipped and a warning.
+TEST_F(EditorProperty, BadOrChangedModelsLoseNothing) {
+    ASSERT_TRUE(load(sceneFile("default")).ok());
+    const size_t entities = mScene.entityCount();
+    const size_t resources = mRender->liveResourceCount();
+    const std::string path = mDir.path() + "/models.json";
+    const auto scene = [](const std::string& model, const std::string& overrides) {
+        return R"({"format": "penumbra-scene", "version": 3, "name": "m", "settings": {"post.exposure": 2},
+                   "entities": [{"name": "Duck", "model": ")" + model + R"(", "overrides": [)" + overrides + "]}]}";
+    };
+    for (const std::string& model : {std::string("missing.gltf"),
+                                     std::string("/usr/share/assimp/models/glTF2/IndexOutOfRange/IndexOutOfRange.gltf")}) {
+        writeText(path, scene(model, ""));
+        SceneSource source;
+        auto failed = loadScene(path, mScene, *mRender, mRegistry, mLog, source);
+        ASSERT_FALSE(failed.ok()) << model;
+        EXPECT_EQ(failed.error().message.rfind(path + ": scene 'm': /entities/0 ('Duck')/model: ", 0), 0u)
+            << failed.error().message;
+        EXPECT_EQ(mScene.entityCount(), entities);
+        EXPECT_EQ(mRender->liveResourceCount(), resources);
+    }
+    // BoxTextured's node 1 has another name than the override says (the model changed): skipped.
+    writeText(path, scene(kBox, R"({"node": 1, "nodeName": "renamed since", "visible": false})"));
+    const uint64_t warnings = mLog.count(LogLevel::Warning);
+    ASSERT_TRUE(load(path).ok());
+    EXPECT_EQ(mLog.count(LogLevel::Warning), warnings + 1);
+    size_t drawn = 0;
+    mScene.each<Render>([&](Entity, Render&) { ++drawn; });
+    EXPECT_EQ(drawn, 1u) << "the box is drawn: the stale override did not hide it";
+}
+
 } // namespace
 } // namespace penumbra

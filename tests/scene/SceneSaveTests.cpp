@@ -31,6 +31,14 @@ SceneDescription namedScene(const std::string& name, size_t entities = 1) {
     for (size_t i = 0; i < entities; ++i) {
         EntityDescription e{.name = name + " entity " + std::to_string(i)};
         e.primitive = PrimitiveDescription{.kind = PrimitiveKind::Cube};
+        // What format version 3 added: lights, cameras, models with node overrides.
+        if (i % 4 == 1) e.light = LightDescription{.type = LightKind::Spot, .intensity = float(i)};
+        if (i % 4 == 2) e.camera = CameraComponentDescription{.verticalFovRadians = 0.5f};
+        if (i % 4 == 3) {
+            e.model = "models/" + name + ".gltf";
+            e.overrides = {ModelNodeOverride{.node = uint32_t(i), .nodeName = "node", .transform = true,
+                                             .position = {float(i), 0, 0}, .visible = false}};
+        }
         d.entities.push_back(e);
     }
     return d;
