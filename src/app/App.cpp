@@ -272,7 +272,13 @@ void App::handleEditorRequests(const EditorRequests& r) {
     // Reload reads the file again (a built-in scene is rebuilt), discarding unsaved edits.
     std::string open = r.open;
     if (open.empty() && r.reload) open = mSource.path.empty() ? mLoaded.name : mSource.path;
-    if (!open.empty()) status = switchScene(open) ? "opened " + open : "could not open " + open + " (see the console)";
+    if (!open.empty()) {
+        const uint64_t warnings = mLog.count(LogLevel::Warning);
+        status = switchScene(open) ? "opened " + open : "could not open " + open + " (see the console)";
+        // E.g. a model that changed since the scene was saved: its stale overrides were skipped.
+        if (const uint64_t more = mLog.count(LogLevel::Warning) - warnings; more > 0)
+            status += "; " + std::to_string(more) + " warning(s), see the console";
+    }
     if (mEditor && !status.empty()) mEditor->setStatus(status);
 }
 
