@@ -49,7 +49,8 @@ SceneDescription EditorActions::describe(const EditorScene& scene, CameraDescrip
 
 Result<std::string> EditorActions::saveRecovery(const RecoveryStore& store, const EditorScene& scene,
                                                 CameraDescription camera) {
-    SceneDescription d = describe(scene, camera);
+    // Model paths as seen from the recovery folder, where the file is written.
+    SceneDescription d = describe(scene, camera, store.directory());
     d.warnings.clear();
     auto path = store.write(scene.loaded.name, d);
     if (path) mLog.info("scene", "recovery autosave written to " + *path);

@@ -340,6 +340,10 @@ TEST_F(EditorProperty, UndoWalksBackEveryStepAndRedoForward) {
             ASSERT_TRUE(diff.empty()) << "seed " << seed << " redo to step " << i << ": " << diff << "\n" << actions;
         }
         EXPECT_EQ(mState.dirty, states.size() > 1);
+        if (seed == 1)
+            std::printf("[history] %zu steps of %zu entities: %zu bytes, %.0f bytes per entity and step\n",
+                        mHistory.steps(), mLoaded.entities.size(), mHistory.bytes(),
+                        double(mHistory.bytes()) / double(mHistory.steps() * mLoaded.entities.size()));
     }
 }
 
