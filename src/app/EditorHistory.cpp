@@ -104,10 +104,22 @@ void EditorHistory::restore(const Snapshot& s, EditorScene& scene, EditorState& 
     // Detach what stays, so that destroying what goes takes nothing else with it.
     for (const auto& [id, e] : live)
         if (wanted.contains(id)) h.setParent(e, Entity{});
+    std::vector<Entity> gone;
     for (Entity e : scene.loaded.entities) {
         const EditorId* id = h.isAlive(e) ? h.get<EditorId>(e) : nullptr;
-        if (h.isAlive(e) && (!id || !wanted.contains(id->value))) h.destroyEntity(e);
+        if (!h.isAlive(e) || (id && wanted.contains(id->value))) continue;
+        gone.push_back(e);
+        // Their meshes and materials stay while a step refers to them (redo), then collect() frees them.
+        if (const Render* r = h.get<Render>(e)) {
+            state.retiredMeshes.push_back(r->mesh);
+            state.retiredMaterials.push_back(r->material);
+        }
+        if (const SceneModelNode* n = h.get<SceneModelNode>(e); n && n->hasRender) {
+            state.retiredMeshes.push_back(n->mesh);
+            state.retiredMaterials.push_back(n->material);
+        }
     }
+    for (Entity e : gone) h.destroyEntity(e);
     std::unordered_map<uint32_t, Entity> byId;
     for (const EntityRecord& r : s.entities) {
         Entity e;

@@ -339,11 +339,14 @@ TEST_F(EditorSmokeTest, UndoAndRedoHeadless) {
     ASSERT_NO_FATAL_FAILURE(runScript());
     EXPECT_EQ(mEditor->script().errors().size(), 1u) << "nothing left to undo";
 
-    // A new edit drops the steps that could be redone.
+    // A new edit drops the steps that could be redone, and the GPU resources only they needed: the
+    // sphere's mesh and material, the model's mesh and material (its texture stays with the scene).
+    const size_t resources = mRender->liveResourceCount();
     mEditor->script().select("Crate").setScale({1.0f, 3.0f, 1.0f}).redo();
     ASSERT_NO_FATAL_FAILURE(runScript());
     EXPECT_EQ(mEditor->script().errors().size(), 2u) << "nothing left to redo";
     EXPECT_EQ(mEditor->history().steps(), 2u);
+    EXPECT_EQ(resources - mRender->liveResourceCount(), 4u);
     ASSERT_TRUE(frame({.display = true, .includeUi = true}));
     const char* out = std::getenv("PENUMBRA_TEST_OUT");
     EXPECT_TRUE(writePng(std::string(out && *out ? out : "/tmp") + "/editor-undo.png", mRender->capturedDisplay()));
