@@ -72,7 +72,14 @@ Entity EditorCommands::find(std::string_view name) const {
     return {};
 }
 
-bool EditorCommands::modelNode(Entity e) const { return mScene.hierarchy.has<SceneModelNode>(e); }
+bool EditorCommands::modelNode(Entity e) const {
+    const HierarchyContext& h = mScene.hierarchy;
+    if (!h.has<SceneModelNode>(e)) return false;
+    // A node of a model opened as the scene itself (--scene FILE.gltf) belongs to no `model` entry.
+    for (Entity a = h.parent(e); a; a = h.parent(a))
+        if (h.has<SceneModel>(a)) return true;
+    return false;
+}
 
 bool EditorCommands::refuseModelNode(Entity e, const char* what) {
     if (!modelNode(e)) return false;

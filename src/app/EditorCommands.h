@@ -76,7 +76,7 @@ public:
     // only their transform, material, visibility (the Render component) and castShadows are
     // edited, and they cannot be renamed, deleted, duplicated, re-parented or given children.
     Result<Entity> addModel(const std::string& path, Entity parent);
-    // Whether e is a node a model made (SceneModelNode).
+    // Whether e is a node made by a `model` entry (a SceneModelNode under a SceneModel).
     bool modelNode(Entity e) const;
 
     void markDirty() {

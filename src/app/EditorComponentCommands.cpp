@@ -191,7 +191,7 @@ Status EditorCommands::setPrimitive(Entity e, const PrimitiveDescription& primit
 Status EditorCommands::addComponent(Entity e, EditorComponent component) {
     if (!editable(e, "add component")) return Error{mState.status};
     HierarchyContext& h = mScene.hierarchy;
-    if (const SceneModelNode* node = h.get<SceneModelNode>(e)) {
+    if (const SceneModelNode* node = h.get<SceneModelNode>(e); node && modelNode(e)) {
         if (component != EditorComponent::Render || !node->hasRender) {
             refuseModelNode(e, "add component");
             return Error{mState.status};
@@ -316,7 +316,7 @@ Result<Entity> EditorCommands::addModel(const std::string& path, Entity parent) 
         return Error{mState.status};
     }
     mScene.loaded.entities.push_back(e);
-    for (auto* list : {&part.entities}) mScene.loaded.entities.insert(mScene.loaded.entities.end(), list->begin(), list->end());
+    mScene.loaded.entities.insert(mScene.loaded.entities.end(), part.entities.begin(), part.entities.end());
     mScene.loaded.meshes.insert(mScene.loaded.meshes.end(), part.meshes.begin(), part.meshes.end());
     mScene.loaded.materials.insert(mScene.loaded.materials.end(), part.materials.begin(), part.materials.end());
     mScene.loaded.textures.insert(mScene.loaded.textures.end(), part.textures.begin(), part.textures.end());

@@ -130,7 +130,8 @@ void EditorInspector::renderSection(EditorCommands& commands, Entity e) {
 
 void EditorInspector::primitiveFields(EditorCommands& commands, Entity e) {
     const ScenePrimitive* primitive = commands.scene().hierarchy.get<ScenePrimitive>(e);
-    if (const SceneModelNode* node = commands.scene().hierarchy.get<SceneModelNode>(e); node && !primitive) {
+    if (const SceneModelNode* node = commands.scene().hierarchy.get<SceneModelNode>(e);
+        node && !primitive && commands.modelNode(e)) {
         ImGui::TextDisabled("mesh from its model (node %u); saved as the model's", node->node);
         return;
     }

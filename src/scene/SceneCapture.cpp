@@ -203,7 +203,7 @@ SceneDescription describeScene(const LoadedScene& loaded, const HierarchyContext
             if (const ScenePrimitive* p = scene.get<ScenePrimitive>(e)) {
                 d.primitive = p->desc;
                 if (const auto it = materialIndex.find(r->material); it != materialIndex.end()) d.material = it->second;
-            } else if (!scene.has<SceneModel>(e) && !scene.has<SceneModelNode>(e)) {
+            } else if (!scene.has<SceneModel>(e)) {
                 out.warnings.push_back("entity '" + d.name +
                                        "': its mesh was not made from a primitive and is not saved");
             }

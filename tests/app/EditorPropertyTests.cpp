@@ -9,6 +9,7 @@
 #include "app/SceneLoader.h"
 #include "app/SettingsBinding.h"
 #include "penumbra/render/RenderContext.h"
+#include "scene/SceneCapture.h"
 #include "scene/SceneFile.h"
 #include "scene/SceneTestSupport.h"
 #include "support/HeadlessFixture.h"
@@ -378,6 +379,22 @@ TEST_F(EditorProperty, BadOrChangedModelsLoseNothing) {
     size_t drawn = 0;
     mScene.each<Render>([&](Entity, Render&) { ++drawn; });
     EXPECT_EQ(drawn, 1u) << "the box is drawn: the stale override did not hide it";
+}
+
+// A glTF opened as the scene itself is no `model` entry: its nodes are ordinary entities (edited
+// freely, saved with their transforms, their meshes reported as lost).
+TEST_F(EditorProperty, AGltfOpenedAsTheSceneSavesItsNodesAsEntities) {
+    ASSERT_TRUE(load(kBox).ok());
+    EditorScene target{mScene, *mRender, mLoaded};
+    EditorCommands commands(target, mState, mLog);
+    const Entity mesh = commands.find("node 1"); // BoxTextured: node 0 holds node 1, the mesh
+    ASSERT_TRUE(mesh);
+    EXPECT_FALSE(commands.modelNode(mesh));
+    EXPECT_TRUE(commands.rename(mesh, "renamed"));
+    const SceneDescription d = describeScene(mLoaded, mScene, CameraDescription{}, {});
+    EXPECT_EQ(d.entities.size(), mLoaded.entities.size() - 2) << "all but the camera and the sun";
+    EXPECT_EQ(d.warnings.size(), 1u) << "the one mesh cannot be written";
+    for (const EntityDescription& e : d.entities) EXPECT_TRUE(e.model.empty() && e.overrides.empty());
 }
 
 } // namespace
