@@ -3,7 +3,7 @@
 #include "common.glsl"
 #include "gbuffer.glsl"
 
-// constant_id 0..2 and 4..13 are the scene pass's (7: the material model); 3 is the material's maps.
+// constant_id 0..2 and 4..14 are the scene pass's (7: the material model); 3 is the material's maps.
 layout(push_constant) uniform Push { DrawPush draw; };
 #include "material.glsl"
 

@@ -45,7 +45,7 @@ void main() {
     vec3 n = surface.normal;
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPos);
     Shading shading = surfaceShading(surface, v);
-    float shadow = shadowFactorAt(inShadowCoord, n);
+    float shadow = sunShadow(inShadowCoord, inWorldPos, n);
     vec3 color = sunLighting(shading, n, v, shadow);
     uint evaluated;
     color += localLighting(inWorldPos, n, v, shading, evaluated);

@@ -26,6 +26,6 @@ void main() {
     outUv = inUv;
     // A mirroring transform turns the bitangent cross(n, t) around: flip the handedness with it.
     outTangent = vec4(linear * inTangent.xyz, determinant(linear) < 0.0 ? -inTangent.w : inTangent.w);
-    outShadowCoord = shadowCoord(world.xyz, normalize(outNormal));
+    outShadowCoord = kCascades > 1 ? vec3(0.0) : shadowCoord(world.xyz, normalize(outNormal));
     gl_Position = frame.viewProj * world;
 }

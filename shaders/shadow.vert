@@ -3,8 +3,10 @@
 #include "common.glsl"
 #include "instance.glsl"
 
+layout(push_constant) uniform Push { DrawPush draw; }; // emissiveColor.w: the cascade drawn
+
 layout(location = 0) in vec3 inPosition;
 
 void main() {
-    gl_Position = frame.lightViewProj * (instanceModel() * vec4(inPosition, 1.0));
+    gl_Position = frame.cascadeViewProj[int(draw.emissiveColor.w)] * (instanceModel() * vec4(inPosition, 1.0));
 }

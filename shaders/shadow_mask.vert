@@ -3,6 +3,8 @@
 #include "common.glsl"
 #include "instance.glsl"
 
+layout(push_constant) uniform Push { DrawPush draw; }; // emissiveColor.w: the cascade drawn
+
 // Shadow casters with a masked material: their texture coordinates go on to the alpha test.
 // Every attribute of the full vertex layout is declared: the pipeline binds them all.
 layout(location = 0) in vec3 inPosition;
@@ -13,5 +15,5 @@ layout(location = 0) out vec2 outUv;
 
 void main() {
     outUv = inUv;
-    gl_Position = frame.lightViewProj * (instanceModel() * vec4(inPosition, 1.0));
+    gl_Position = frame.cascadeViewProj[int(draw.emissiveColor.w)] * (instanceModel() * vec4(inPosition, 1.0));
 }

@@ -30,6 +30,7 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/FloorProbe.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/DrawBatches.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/Frustum.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/ShadowCascades.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/ShadowReach.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/ImGuiOverlay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/shader/ShaderCompiler.cpp
@@ -51,6 +52,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/CameraController.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/DemoScenes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/ContentScenes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/app/CityScene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/LightField.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorActions.cpp
   ${CMAKE_CURRENT_LIST_DIR}/app/EditorCommands.cpp
@@ -97,6 +99,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/GerstnerExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowBiasExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/CascadeExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/PenumbraExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/BrdfExperiment.cpp

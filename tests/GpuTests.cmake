@@ -13,6 +13,7 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/FrustumCullingTests.cpp
   render/InstancingTests.cpp
   render/CasterCullingTests.cpp
+  render/ShadowCascadeTests.cpp
   render/PbrTests.cpp
   render/AtmosphereTests.cpp
   render/IblTests.cpp

@@ -100,6 +100,18 @@ struct FrameUniforms {
     // map's depth range over its width and height in world units; z/w = the least and largest
     // filter radius in texels.
     vec4 shadowSoft;
+    // Cascaded shadow maps (shadow.cascades > 1; ShadowCascades.h). Cascade i is a tile of the
+    // shadow atlas. Its lookup starts from the base coordinate lightViewProj * (p + normal offset):
+    // atlas uv = base xy * cascadeUv[i].xy + cascadeUv[i].zw, its depth = base z * cascadeDepth[i].x
+    // + cascadeDepth[i].y, less the receiver bias cascadeDepth[i].z + cascadeDepth[i].w * tan(angle
+    // to the sun). cascadeTexel[i].x = normal offset (world), y = world size of one texel.
+    // cascadeViewProj[i] draws the casters of cascade i (camera-relative, NDC of its own tile).
+    mat4 cascadeViewProj[4];
+    vec4 cascadeUv[4];
+    vec4 cascadeDepth[4];
+    vec4 cascadeTexel[4];
+    vec4 cascadeSplits;   // view depth each cascade ends at (the last: nothing beyond is shadowed)
+    vec4 cascadeInfo;     // x = cascades, y = blend band (share of a slice's depth range), z = camera near plane
 };
 
 // A point or spot light in world space, with what its shading needs precomputed (LightBuffers).
@@ -130,7 +142,7 @@ struct DrawPush {
     vec4 maps;            // x = normal map scale, y = metallic, z = perceptual roughness (both times the
                           // metal-roughness map's), w = occlusion
     vec4 emissiveColor;   // rgb emitted radiance, times the emissive texture when there is one;
-                          // w = occlusion texture strength
+                          // w = occlusion texture strength (shadow passes: the cascade drawn)
 };
 
 // The atmosphere (Hillaire 2020) in km: RenderSettings::atmosphere as the LUT shaders read it.
@@ -153,7 +165,7 @@ struct PostPush {
 
 #ifdef __cplusplus
 } // namespace penumbra::gpu
-static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 10 * 16);
+static_assert(sizeof(penumbra::gpu::FrameUniforms) == 6 * 64 + 9 * 16 + 10 * 16 + 4 * 64 + 14 * 16);
 static_assert(sizeof(penumbra::gpu::GpuLight) == 64);
 static_assert(sizeof(penumbra::gpu::DrawPush) == 128); // the smallest maxPushConstantsSize Vulkan allows
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);

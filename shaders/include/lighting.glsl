@@ -73,13 +73,16 @@ vec2 receiverDepthSlope(vec3 n) {
 // nearer to the sun than the receiver's plane within the radius the nearest possible caster (the
 // map's near plane) would blur over. 2) That radius for the mean blocker, clamped to
 // frame.shadowSoft.zw texels, filtered with rotated bilinear comparison taps.
-float pcssShadow(vec2 uv, float depth, vec3 n) {
+// scale: xy times the receiver's depth slope, zw times the penumbra per depth (a cascade's
+// uv and depth units against the base map's; 1 for the base map).
+float pcssShadow(vec2 uv, float depth, vec3 n, vec4 scale) {
     float res = 1.0 / frame.shadowParams.z;
     float turn = 6.2831853 * shadowTexelNoise(floor(uv * res));
     vec2 start = vec2(cos(turn), sin(turn));
-    vec2 slope = receiverDepthSlope(n);
+    vec2 slope = receiverDepthSlope(n) * scale.xy;
+    vec2 soft = frame.shadowSoft.xy * scale.zw;
     float minR = frame.shadowSoft.z / res, maxR = frame.shadowSoft.w / res;
-    vec2 search = clamp(frame.shadowSoft.xy * depth, vec2(minR), vec2(maxR));
+    vec2 search = clamp(soft * depth, vec2(minR), vec2(maxR));
     float blockerSum = 0.0, blockers = 0.0;
     vec2 dir = start;
     for (int i = 0; i < kPcssBlockerSamples; ++i) {
@@ -92,7 +95,7 @@ float pcssShadow(vec2 uv, float depth, vec3 n) {
         blockerSum += dot(b, d);
     }
     if (blockers == 0.0) return 1.0;
-    vec2 radius = clamp(frame.shadowSoft.xy * max(depth - blockerSum / blockers, 0.0), vec2(minR), vec2(maxR));
+    vec2 radius = clamp(soft * max(depth - blockerSum / blockers, 0.0), vec2(minR), vec2(maxR));
     float sum = 0.0;
     dir = start;
     for (int i = 0; i < kPcssFilterSamples; ++i) {
@@ -106,18 +109,16 @@ float pcssShadow(vec2 uv, float depth, vec3 n) {
 // Fraction of the sun reaching a surface point: 1 lit, 0 shadowed. Percentage-closer filtering
 // over a (2r+1)^2 texel footprint with hardware depth comparison, or Poisson / PCSS (kPcfRadius).
 // p: shadowCoord() of the point, n: its shading normal.
-float shadowFactorAt(vec3 p, vec3 n) {
-    if (!kShadows) return 1.0;
-    // Faces turned away from the sun get no direct light whatever the map says.
-    if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
-    vec2 uv = p.xy * 0.5 + 0.5;
+// The filter at map uv and receiver depth (already biased); pcssScale as pcssShadow's.
+float shadowFilter(vec2 uv, float depth, vec3 n, vec4 pcssScale) {
     // Beyond the map's far plane nothing casts onto the point. Outside its sides the sampler's
     // border (depth 1) leaves it lit without a test here.
-    if (p.z > 1.0) return 1.0;
+    if (depth > 1.0) return 1.0;
+    vec3 p = vec3(uv, depth);
     const int r = kPcfRadius;
     if (r == 0) return texture(shadowMap, vec3(uv, p.z));
     if (r == PENUMBRA_SHADOW_POISSON) return poissonShadow(uv, p.z);
-    if (r == PENUMBRA_SHADOW_PCSS) return pcssShadow(uv, p.z, n);
+    if (r == PENUMBRA_SHADOW_PCSS) return pcssShadow(uv, p.z, n, pcssScale);
     // Box PCF over the (2r+1)^2 texels around the one containing uv, four comparisons per
     // textureGather: (r+1)^2 gathers instead of (2r+1)^2 samples (depth formats are not
     // linearly filterable on every device, lavapipe included, so bilinear PCF is not portable).
@@ -139,7 +140,53 @@ float shadowFactorAt(vec3 p, vec3 n) {
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
+float shadowFactorAt(vec3 p, vec3 n) {
+    if (!kShadows) return 1.0;
+    // Faces turned away from the sun get no direct light whatever the map says.
+    if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
+    return shadowFilter(p.xy * 0.5 + 0.5, p.z, n, vec4(1.0));
+}
+
+// Cascade i's lookup of a point: shadowCoord()'s normal offset and bias in the cascade's texels.
+float cascadeLookup(int i, vec3 worldPos, vec3 n) {
+    float d = dot(n, frame.sunDirection.xyz);
+    float ndl = clamp(abs(d), 0.02, 1.0);
+    float tanTheta = min(sqrt(1.0 - ndl * ndl) / ndl, frame.shadowBias.z);
+    vec3 towardSun = d < 0.0 ? -n : n;
+    vec3 base = (frame.lightViewProj * vec4(worldPos + towardSun * frame.cascadeTexel[i].x, 1.0)).xyz;
+    vec4 a = frame.cascadeUv[i], z = frame.cascadeDepth[i];
+    float depth = base.z * z.x + z.y - (z.z + z.w * tanTheta);
+    return shadowFilter(base.xy * a.xy + a.zw, depth, n, vec4(z.x / (2.0 * a.xy), 2.0 * a.xy / z.x));
+}
+
+// The cascade whose slice holds the point's view depth (split depths in frame.cascadeSplits),
+// blended into the next one over the last frame.cascadeInfo.y of its slice; lit beyond the last.
+float cascadeShadow(vec3 worldPos, vec3 n) {
+    if (!kShadows) return 1.0;
+    if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
+    float depth = -(frame.view * vec4(worldPos, 1.0)).z;
+    if (depth > frame.cascadeSplits[kCascades - 1]) return 1.0;
+    int i = 0;
+    for (int k = 0; k < kCascades - 1; ++k)
+        if (depth > frame.cascadeSplits[k]) i = k + 1;
+    float s = cascadeLookup(i, worldPos, n);
+    if (i + 1 < kCascades) {
+        float end = frame.cascadeSplits[i];
+        float start = i == 0 ? frame.cascadeInfo.z : frame.cascadeSplits[i - 1];
+        float t = (end - depth) / max(frame.cascadeInfo.y * (end - start), 1e-30);
+        if (t < 1.0) s = mix(cascadeLookup(i + 1, worldPos, n), s, t);
+    }
+    return s;
+}
+
+// The sun's shadow at a point: shadowCoord() p (interpolated per vertex) with one map, the
+// cascades per fragment with more.
+float sunShadow(vec3 p, vec3 worldPos, vec3 n) {
+    return kCascades > 1 ? cascadeShadow(worldPos, n) : shadowFactorAt(p, n);
+}
+
 float shadowFactor(vec3 worldPos, vec3 n) {
+    if (kCascades > 1) return cascadeShadow(worldPos, n);
     return shadowFactorAt(shadowCoord(worldPos, n), n);
 }
 

@@ -3,6 +3,11 @@
 #define PENUMBRA_SHADOW_COORD_GLSL
 // Needs `frame` (common.glsl).
 
+// Sun shadow cascades (shadow.cascades, SceneConstants::cascades): 1 = one map over the scene,
+// looked up at shadowCoord() interpolated from the vertices; 2..4 = cascades looked up per
+// fragment (cascadeShadow in lighting.glsl).
+layout(constant_id = 14) const int kCascades = 1;
+
 // Where a surface point is looked up in the sun's shadow map: light-space xy in [-1, 1], depth z
 // already lowered by the receiver bias. The point moves along its normal, toward the sun's side,
 // by the normal offset; the bias is constant + slope-scaled by tan(angle to the sun), both in

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/DemoScenes.h"
 
+#include "app/CityScene.h"
 #include "app/ContentScenes.h"
 #include "app/LightField.h"
 #include "app/SceneBuilder.h"
@@ -228,7 +229,8 @@ std::vector<DemoSceneInfo> demoScenes() {
             {"models", "glTF models from the assimp test set (BoxTextured, 2CylinderEngine, ClearCoat)"},
             {"lights", "many animated point and spot lights over blocks at night (lights.count, render.pipeline)"},
             {"engine", "2CylinderEngine (assimp test set, 121k triangles drawn) on a ground plane, filling the view"},
-            {"shapes53k", "53k triangles in 12 meshes, normals only: the size of the reference shadow-mapping sample"}};
+            {"shapes53k", "53k triangles in 12 meshes, normals only: the size of the reference shadow-mapping sample"},
+            {"city", "1,560 instanced blocks on 2.4 km with a street of posts at the camera: one shadow map fails, cascades do not"}};
 }
 
 Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,
@@ -243,6 +245,7 @@ Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& sc
     else if (name == "hierarchy") s = buildOrrery(b, out);
     else if (name == "lights") s = buildLights(b, out);
     else if (name == "shapes53k") s = buildShapesScene(b, out);
+    else if (name == "city") s = buildCityScene(b, out);
     else if (name == "grid65k") s = buildGridScene(b, out);
     else if (name == "engine" || name == "models") {
         Log quiet;
@@ -277,7 +280,9 @@ void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& r
 void addCameraAndSun(HierarchyContext& scene, LoadedScene& out) {
     out.camera = scene.createEntity("Camera");
     scene.add(out.camera, Transform{});
-    scene.add(out.camera, Camera{});
+    Camera camera;
+    if (out.farPlane > 0.0f) camera.farPlane = out.farPlane;
+    scene.add(out.camera, camera);
     out.entities.push_back(out.camera);
     out.sun = scene.createEntity("Sun");
     scene.add(out.sun, Transform{});

@@ -46,6 +46,7 @@ struct LoadedScene {
     float distance = 10.0f;
     float yawDeg = 40.0f;
     float pitchDeg = -25.0f;
+    float farPlane = 0.0f; // the camera's far plane; 0 keeps Camera's default
 };
 
 // Builds a built-in scene; an unknown name is an error listing the scenes. `water` (optional)

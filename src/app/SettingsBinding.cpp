@@ -36,6 +36,17 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("shadow.constantBias", &s.shadow.constantBias, 0.0f, 20.0f, "constant depth bias in texels");
     r.addFloat("shadow.slopeBias", &s.shadow.slopeBias, 0.0f, 20.0f, "slope-scaled depth bias in texels");
     r.addFloat("shadow.normalOffset", &s.shadow.normalOffset, 0.0f, 20.0f, "normal offset in texels");
+    r.addInt("shadow.cascades", &s.shadow.cascades, 1, 4,
+             "sun shadow cascades (1: one map over the scene; 2..4: maps fitted to slices of the view, each "
+             "shadow.resolution square)");
+    r.addFloat("shadow.cascadeLambda", &s.shadow.cascadeLambda, 0.0f, 1.0f,
+               "cascade split scheme: 0 uniform, 1 logarithmic, between a blend (practical split scheme)");
+    r.addFloat("shadow.cascadeBlend", &s.shadow.cascadeBlend, 0.0f, 0.5f,
+               "share of each cascade's depth range blended into the next (0: hard seams)");
+    r.addBool("shadow.cascadeSnap", &s.shadow.cascadeSnap,
+              "snap cascades to whole texels so a moving camera does not make shadow edges shimmer");
+    r.addFloat("shadow.cascadeDistance", &s.shadow.cascadeDistance, 0.0f, 1.0e6f,
+               "view depth the last cascade ends at (0: the farthest point of the scene)");
 
     r.addFloat("post.exposure", &s.post.exposureEv, -20.0f, 20.0f, "exposure in EV");
     r.addEnum("tonemap.operator", &s.post.toneMapper, {"aces", "reinhard", "none", "hable", "neutral"},

@@ -6,6 +6,7 @@ namespace penumbra {
 std::unique_ptr<Experiment> makeGerstnerExperiment();
 std::unique_ptr<Experiment> makeShadowBiasExperiment();
 std::unique_ptr<Experiment> makeShadowExperiment();
+std::unique_ptr<Experiment> makeCascadeExperiment();
 std::unique_ptr<Experiment> makePenumbraExperiment();
 std::unique_ptr<Experiment> makeTonemapExperiment();
 std::unique_ptr<Experiment> makeBrdfExperiment();
@@ -22,6 +23,7 @@ std::unique_ptr<Experiment> makeAmbientExperiment();
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
     out.push_back(makeShadowExperiment());
+    out.push_back(makeCascadeExperiment());
     out.push_back(makePenumbraExperiment());
     out.push_back(makeShadowBiasExperiment());
     out.push_back(makeGerstnerExperiment());

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/FrameUniformsBuilder.h"
 
+#include "render/CameraRelative.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -94,6 +96,30 @@ gpu::FrameUniforms makeFrameUniforms(const SceneView& view, const RenderSettings
     u.depthRange = {nearPlane, farPlane, 0.0f, 0.0f};
     u.gridInfo = {int(plan.cells), PENUMBRA_CLUSTERS_Z, 0, 0};
     return u;
+}
+
+void setCascadeUniforms(gpu::FrameUniforms& u, const CascadeSet& set, const ShadowSettings& s,
+                        glm::vec3 cameraPosition, float nearPlane, uint32_t resolution) {
+    const int count = std::clamp(set.count, 1, kMaxCascades);
+    u.cascadeInfo = {float(count), std::clamp(s.cascadeBlend, 0.0f, 0.5f), nearPlane, 0.0f};
+    if (count == 1) {
+        u.cascadeViewProj[0] = u.lightViewProj;
+        u.cascadeUv[0] = {0.5f, 0.5f, 0.5f, 0.5f};
+        u.cascadeDepth[0] = {1.0f, 0.0f, u.shadowBias.x, u.shadowBias.y};
+        u.cascadeTexel[0] = {u.shadowParams.w, 0.0f, 0.0f, 0.0f};
+        u.cascadeSplits = glm::vec4(3.0e38f);
+        return;
+    }
+    u.shadowParams.z = 1.0f / float(cascadeAtlasSize(resolution, count));
+    for (int i = 0; i < kMaxCascades; ++i) {
+        const ShadowCascade& c = set.cascades[size_t(std::min(i, count - 1))];
+        u.cascadeViewProj[i] = translatedBy(glm::mat4(c.viewProj), cameraPosition);
+        u.cascadeUv[i] = c.uv;
+        const float texelDepth = float(c.texelWorld / c.depthRange);
+        u.cascadeDepth[i] = {c.depth.x, c.depth.y, s.constantBias * texelDepth, s.slopeBias * texelDepth};
+        u.cascadeTexel[i] = {s.normalOffset * float(c.texelWorld), float(c.texelWorld), 0.0f, 0.0f};
+        u.cascadeSplits[i] = set.splits[size_t(std::min(i, count - 1)) + 1];
+    }
 }
 
 gpu::WaterUniforms makeWaterUniforms(const WaterSettings& w) {

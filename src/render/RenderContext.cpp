@@ -12,6 +12,7 @@
 #include "render/FrameUniformsBuilder.h"
 #include "render/LightPlan.h"
 #include "render/SceneTargets.h"
+#include "render/ShadowCascades.h"
 #include "render/ShadowReach.h"
 #include "render/AtmosphereModel.h"
 #include "render/passes/AtmospherePass.h"
@@ -285,15 +286,24 @@ uint64_t skyKey(const gpu::FrameUniforms& u, const gpu::AtmosphereUniforms& a, c
 // in light-space NDC (x, y over -1..1, z over 0..1): the normal offset plus the filter's reach in
 // texels (hard and box PCF: the 2x2 gather around each tap; Poisson: 2 texels; PCSS: its largest
 // radius), plus a texel for rounding.
-glm::vec3 shadowLookupMargin(const RenderSettings& s, const ShadowPass::LightFit& light, uint32_t resolution) {
+float shadowLookupTexels(const RenderSettings& s) {
     const int filter = std::clamp(s.shadow.pcfRadius, 0, 5);
-    float texels = filter == PENUMBRA_SHADOW_POISSON ? 2.0f
-                   : filter == PENUMBRA_SHADOW_PCSS  ? std::max(s.shadow.pcssMaxRadius, s.shadow.pcssMinRadius)
-                                                     : float(filter);
-    texels += 2.0f;
+    const float texels = filter == PENUMBRA_SHADOW_POISSON ? 2.0f
+                         : filter == PENUMBRA_SHADOW_PCSS  ? std::max(s.shadow.pcssMaxRadius, s.shadow.pcssMinRadius)
+                                                           : float(filter);
+    return texels + 2.0f + std::abs(s.shadow.normalOffset);
+}
+
+glm::vec3 shadowLookupMargin(const RenderSettings& s, const ShadowPass::LightFit& light, uint32_t resolution) {
     const float texelWorld = light.width / float(resolution);
-    const float world = texels * texelWorld + std::abs(s.shadow.normalOffset) * texelWorld;
+    const float world = shadowLookupTexels(s) * texelWorld;
     return {2.0f * world / light.extent.x, 2.0f * world / light.extent.y, world / light.depthRange};
+}
+
+// The same for a cascade (its tile spans 2 * halfWidth across the light, depthRange along it).
+glm::vec3 cascadeLookupMargin(const RenderSettings& s, const ShadowCascade& c) {
+    const double world = double(shadowLookupTexels(s)) * c.texelWorld;
+    return glm::vec3(glm::dvec3(world / c.halfWidth, world / c.halfWidth, world / c.depthRange));
 }
 
 uint32_t nextPowerOfTwo(uint32_t v) {
@@ -305,10 +315,13 @@ uint32_t nextPowerOfTwo(uint32_t v) {
 } // namespace
 
 bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& settings, const CaptureRequest& capture) {
-    const uint32_t shadowRes = static_cast<uint32_t>(std::clamp(settings.shadow.resolution, 16, 16384));
-    if (shadowRes != mShadowPass->resolution()) {
+    const int cascadeCount = std::clamp(settings.shadow.cascades, 1, kMaxCascades);
+    // Per cascade; a 2x2 atlas of cascades stays within 16384 texels a side.
+    const uint32_t shadowRes =
+        static_cast<uint32_t>(std::clamp(settings.shadow.resolution, 16, cascadeCount > 1 ? 8192 : 16384));
+    if (shadowRes != mShadowPass->resolution() || cascadeCount != mShadowPass->cascades()) {
         mFrames->waitIdle();
-        mShadowPass->resize(shadowRes);
+        mShadowPass->resize(shadowRes, cascadeCount);
         mShadowKey = 0;
     }
     if (capture.passCounters) mFrames->requestCounters();
@@ -359,6 +372,12 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     gpu::FrameUniforms uniforms =
         makeFrameUniforms(drawn, settings, drawnLight, shadowRes, shadowsOn, extent, plan, mCellCapacity);
     uniforms.worldOrigin = glm::vec4(view.cameraPosition, 0.0f);
+    // Cascades are fitted in world space (their texel grid is fixed there) and drawn camera-relative.
+    CascadeSet cascadeSet;
+    if (cascadeCount > 1)
+        cascadeSet = fitCascades(light, view, settings.shadow, mShadowPass->resolution(), shadowLookupTexels(settings));
+    setCascadeUniforms(uniforms, cascadeSet, settings.shadow, view.cameraPosition, view.nearPlane,
+                       mShadowPass->resolution());
     // The physical sky: the sun reaches the ground through the atmosphere's transmittance.
     const bool physicalSky = settings.sky.model == int(SkyModel::Physical);
     const gpu::AtmosphereUniforms atmosphere = makeAtmosphereUniforms(
@@ -383,13 +402,14 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
 
     // Every pass writes its instances' world matrices into this slot's buffer: at most each draw
     // once per pass (shadow, geometry, scene).
-    const uint32_t instanceCapacity = mFrameResources->reserveInstances(frame->index, 3 * uint64_t(view.draws.size()) + 1);
+    const uint32_t instanceCapacity = mFrameResources->reserveInstances(
+        frame->index, uint64_t(2 + cascadeCount) * uint64_t(view.draws.size()) + 1);
     InstanceWriter instances(mFrameResources->instances(frame->index), instanceCapacity);
     mPassDraws = {};
     // The map holds only the casters whose shadow can reach the view (not in the map's own debug
     // view, which shows all of it). Which ones joins the cache key, so the cached map is kept
     // while that set stays the same.
-    CasterSelection casters;
+    std::vector<CasterSelection> casters(static_cast<size_t>(cascadeCount));
     if (shadowsOn) {
         const bool cullCasters = settings.shadow.casterCulling && settings.debugView != int(DebugView::ShadowMap);
         std::optional<ShadowReach> reach;
@@ -401,22 +421,41 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         // Grown a little for the rounding between these bounds and the vertices drawn.
         const glm::vec3 slack(1e-4f + 1e-4f * glm::length(drawn.boundsMax - drawn.boundsMin));
         const glm::vec3 receiversMin = drawn.boundsMin - slack, receiversMax = drawn.boundsMax + slack;
-        if (cullCasters)
-            reach.emplace(drawn.proj * drawn.view, drawnLight.viewProj, shadowLookupMargin(settings, light, shadowRes),
-                          settings.shadow.pcfRadius != PENUMBRA_SHADOW_PCSS, bounded ? &receiversMin : nullptr,
-                          bounded ? &receiversMax : nullptr);
-        casters = selectCasters(drawn, *mManager, reach ? &*reach : nullptr);
+        for (int i = 0; i < cascadeCount; ++i) {
+            if (cullCasters) {
+                const bool one = cascadeCount == 1;
+                reach.emplace(drawn.proj * drawn.view, one ? drawnLight.viewProj : uniforms.cascadeViewProj[i],
+                              one ? shadowLookupMargin(settings, light, shadowRes)
+                                  : cascadeLookupMargin(settings, cascadeSet.cascades[size_t(i)]),
+                              settings.shadow.pcfRadius != PENUMBRA_SHADOW_PCSS, bounded ? &receiversMin : nullptr,
+                              bounded ? &receiversMax : nullptr);
+            }
+            casters[size_t(i)] = selectCasters(drawn, *mManager, reach ? &*reach : nullptr);
+        }
     }
     uint64_t key = shadowsOn ? shadowMapKey(view, light.viewProj, shadowRes) : 0;
-    if (casters.setKey) key = (key ^ casters.setKey) * 1099511628211ull + 1;
+    uint32_t culled = 0;
+    std::vector<std::vector<const DrawItem*>> casterLists(static_cast<size_t>(cascadeCount));
+    for (int i = 0; i < cascadeCount; ++i) {
+        const CasterSelection& c = casters[size_t(i)];
+        if (c.setKey) key = (key ^ c.setKey) * 1099511628211ull + 1;
+        if (cascadeCount > 1) { // the cascades follow the camera: their matrices join the key
+            const glm::mat4 m(cascadeSet.cascades[size_t(i)].viewProj);
+            const auto* b = reinterpret_cast<const unsigned char*>(&m);
+            for (size_t k = 0; k < sizeof(m); ++k) key = (key ^ b[k]) * 1099511628211ull;
+            key = (key ^ uint64_t(i + 1)) * 1099511628211ull + 1;
+        }
+        culled += c.culled;
+        casterLists[size_t(i)] = c.casters;
+    }
     if (shadowsOn && !(settings.shadow.cacheStatic && key == mShadowKey)) {
         mShadowKey = key;
         mShadowRenders++;
         DrawSubmission submission{instances, settings.instancing, mPassDraws[size_t(PassId::Shadow)], mDrawCalls};
         mFrames->beginPass(*frame, uint32_t(PassId::Shadow));
-        mShadowPass->record(cmd, casters.casters, *mManager, frameSet, submission);
+        mShadowPass->record(cmd, casterLists, *mManager, frameSet, submission);
         mFrames->endPass(*frame, uint32_t(PassId::Shadow));
-        mPassDraws[size_t(PassId::Shadow)].culled = casters.culled;
+        mPassDraws[size_t(PassId::Shadow)].culled = culled;
     }
     if (physicalSky || ibl) {
         mFrames->beginPass(*frame, uint32_t(PassId::Sky));
@@ -521,7 +560,8 @@ void RenderContext::recordScene(const Frame& frame, const LightPlan& plan, const
                         .materialModel = uint32_t(std::clamp(settings.material.model, 0, 1)),
                         .energyCompensation = settings.material.energyCompensation ? 1u : 0u,
                         .physicalSky = settings.sky.model == int(SkyModel::Physical) ? 1u : 0u,
-                        .ibl = iblOn(settings) ? 1u : 0u};
+                        .ibl = iblOn(settings) ? 1u : 0u,
+                        .cascades = uint32_t(mShadowPass->cascades())};
     base.aerialPerspective = base.physicalSky && aerialPerspectiveNeeded(settings.atmosphere, glm::vec3(0.0f),
                                                                            view.boundsMin, view.boundsMax)
                                  ? 1u

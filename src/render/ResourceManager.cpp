@@ -58,7 +58,7 @@ std::vector<uint32_t> sceneSpecialization(const SceneConstants& c, uint32_t maps
     return {c.debugView, c.pcfRadius,   c.shadows,       maps,
             c.lightMode, c.countLights, c.sunLit,        c.materialModel,
             c.energyCompensation, c.physicalSky, c.aerialPerspective, c.pcssBlockerSamples,
-            c.pcssFilterSamples, c.ibl};
+            c.pcssFilterSamples, c.ibl, c.cascades};
 }
 
 std::vector<BindingDesc> materialBindings() {

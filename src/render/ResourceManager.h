@@ -49,7 +49,7 @@ enum class MaterialPass : uint32_t {
     GBuffer,   // the deferred G-buffer (gbuffer.frag, two RGBA16F targets)
 };
 
-// Frame-level specialization constants of scene-pass shaders (constant_id 0..2, 4..13); constant 3
+// Frame-level specialization constants of scene-pass shaders (constant_id 0..2, 4..14); constant 3
 // is the material's maps. Compiling them in removes per-pixel branches, which
 // software rasterizers such as lavapipe execute on both sides.
 struct SceneConstants {
@@ -66,12 +66,13 @@ struct SceneConstants {
     uint32_t pcssBlockerSamples = 8; // constants 11 and 12 (lighting.glsl)
     uint32_t pcssFilterSamples = 16;
     uint32_t ibl = 0; // constant 13: the sky's image-based light instead of the constant ambient
+    uint32_t cascades = 1; // constant 14: sun shadow cascades (1: one map, per-vertex lookup)
     MaterialPass pass = MaterialPass::Color;
     bool depthPrepassed = false; // depth already laid down: test LESS_OR_EQUAL, do not write
     bool operator==(const SceneConstants&) const = default;
 };
 
-// The specialization constants 0..13 of the scene shaders for these constants and material maps.
+// The specialization constants 0..14 of the scene shaders for these constants and material maps.
 std::vector<uint32_t> sceneSpecialization(const SceneConstants& c, uint32_t maps);
 
 // Set 1 of the scene shaders: a material's textures (material.glsl), white where it has none.

@@ -96,6 +96,10 @@ ShadowReach::ShadowReach(const glm::mat4& viewProj, const glm::mat4& lightViewPr
     // NDC slack covers the rounding of the clipping.
     mLo = glm::vec3(lo - m - 1e-4);
     mHi = glm::vec3(hi + m + 1e-4);
+    // Nothing draws outside the map's sides (a cascade's tile): R is cut to them, grown by the margin.
+    mLo = glm::max(mLo, glm::vec3(-1.0f - margin.x, -1.0f - margin.y, mLo.z));
+    mHi = glm::min(mHi, glm::vec3(1.0f + margin.x, 1.0f + margin.y, mHi.z));
+    if (mLo.x > mHi.x || mLo.y > mHi.y) mEmpty = true;
 }
 
 bool ShadowReach::reaches(glm::vec3 boxMin, glm::vec3 boxMax) const {

@@ -64,6 +64,17 @@ struct ShadowSettings {
     float constantBias = 1.0f;   // depth offset of the receiver
     float slopeBias = 1.5f;      // extra depth offset times tan(angle between normal and sun)
     float normalOffset = 0.75f;  // receiver moved along its normal before the lookup
+    // Cascaded shadow maps: 1 = one map fitted to the whole scene (today's), 2..4 = cascades fitted
+    // to slices of the view frustum, each `resolution` texels square, tiled in one depth atlas.
+    int cascades = 1;
+    // Split scheme: lambda blends logarithmic (1) and uniform (0) split depths (Zhang 2006).
+    float cascadeLambda = 0.75f;
+    // Share of each slice's depth range over which it blends into the next cascade (0: a hard seam).
+    float cascadeBlend = 0.1f;
+    // Snap each cascade to whole texels of a grid fixed in the world: no shimmer as the camera moves.
+    bool cascadeSnap = true;
+    // View depth the last cascade ends at; 0 = the farthest of the scene's bounds (within the far plane).
+    float cascadeDistance = 0.0f;
 };
 
 struct PostSettings {

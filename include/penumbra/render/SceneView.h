@@ -52,6 +52,9 @@ struct SceneView {
     glm::vec3 boundsMin{0.0f}; // world bounds of the shadow casters and receivers
     glm::vec3 boundsMax{0.0f};
     double time = 0.0;
+    // Shadow cascades are fitted as if the camera stood this far from cameraPosition (world): 0 in
+    // use; the shimmer measurement moves the fit alone, so pixels see the same points throughout.
+    glm::vec3 cascadeFitShift{0.0f};
 };
 
 } // namespace penumbra

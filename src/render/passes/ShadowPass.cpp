@@ -5,6 +5,7 @@
 #include "render/FrameResources.h"
 #include "render/PipelineCache.h"
 #include "render/ResourceManager.h"
+#include "render/ShadowCascades.h"
 #include "render/vulkan/Pipelines.h"
 #include "render/vulkan/VulkanDevice.h"
 
@@ -53,7 +54,7 @@ ShadowPass::ShadowPass(VulkanDevice& device, GpuResources& resources, PipelineCa
             mMaskPipelines[twoSided][textured] = pipelines.acquireBuiltIn(key);
         }
     }
-    createMap(resolution);
+    createMap(resolution, 1);
 }
 
 ShadowPass::~ShadowPass() {
@@ -62,8 +63,11 @@ ShadowPass::~ShadowPass() {
     vkDestroySampler(mDevice.device(), mRawSampler, nullptr);
 }
 
-void ShadowPass::createMap(uint32_t resolution) {
-    mMap = mResources.createImage({.extent = {resolution, resolution},
+void ShadowPass::createMap(uint32_t resolution, int cascades) {
+    mResolution = resolution;
+    mCascades = std::clamp(cascades, 1, kMaxCascades);
+    const uint32_t size = cascadeAtlasSize(resolution, mCascades);
+    mMap = mResources.createImage({.extent = {size, size},
                                    .format = kFormat,
                                    .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
                                   "penumbra.shadow.map");
@@ -76,10 +80,10 @@ void ShadowPass::createMap(uint32_t resolution) {
     mFrame.setShadowMap(mMap.view, mSampler, mRawSampler);
 }
 
-void ShadowPass::resize(uint32_t resolution) {
-    if (resolution == this->resolution()) return;
+void ShadowPass::resize(uint32_t resolution, int cascades) {
+    if (resolution == mResolution && std::clamp(cascades, 1, kMaxCascades) == mCascades) return;
     mResources.destroyNow(mMap);
-    createMap(resolution);
+    createMap(resolution, cascades);
 }
 
 ShadowPass::LightFit ShadowPass::fitLight(glm::vec3 toSun, glm::vec3 bmin, glm::vec3 bmax) {
@@ -103,16 +107,24 @@ ShadowPass::LightFit ShadowPass::fitLight(glm::vec3 toSun, glm::vec3 bmin, glm::
     fit.extent = glm::vec2(hi.x - lo.x, hi.y - lo.y) + 2.0f * margin;
     fit.width = std::max(fit.extent.x, fit.extent.y);
     fit.depthRange = hi.z - lo.z + 2.0f * margin;
+    fit.view = view;
+    fit.lo = glm::vec2(lo) - margin;
+    fit.hi = glm::vec2(hi) + margin;
+    fit.nearPlane = -hi.z - margin;
+    fit.farPlane = -lo.z + margin;
     return fit;
 }
 
-void ShadowPass::record(VkCommandBuffer cmd, std::span<const DrawItem* const> casters, const ResourceManager& resources,
-                        VkDescriptorSet frameSet, DrawSubmission& submission) {
+void ShadowPass::record(VkCommandBuffer cmd, std::span<const std::vector<const DrawItem*>> casters,
+                        const ResourceManager& resources, VkDescriptorSet frameSet, DrawSubmission& submission) {
     transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-    const VkExtent2D extent = mMap.desc.extent;
+    // Only the tiles in use are cleared (two cascades: the top half of the atlas).
+    const int count = std::min(mCascades, int(casters.size()));
+    const uint32_t rows = count > 2 ? 2u : 1u;
+    const VkExtent2D extent{mMap.desc.extent.width, count > 1 ? rows * mResolution : mMap.desc.extent.height};
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = mMap.view,
                                     .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
@@ -124,9 +136,33 @@ void ShadowPass::record(VkCommandBuffer cmd, std::span<const DrawItem* const> ca
                        .layerCount = 1,
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
-    setFullViewport(cmd, extent);
     const VkPipelineLayout layout = mFrame.sceneLayout();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSet, 0, nullptr);
+    VkPipeline bound = VK_NULL_HANDLE;
+    for (int cascade = 0; cascade < count; ++cascade) {
+        if (count == 1) {
+            setFullViewport(cmd, extent);
+        } else {
+            const glm::vec3 tile = cascadeTile(cascade, count);
+            const float side = tile.z * float(mMap.desc.extent.width);
+            const VkViewport vp{tile.x * float(mMap.desc.extent.width), tile.y * float(mMap.desc.extent.width), side, side,
+                                0, 1};
+            const VkRect2D scissor{{int32_t(vp.x), int32_t(vp.y)}, {mResolution, mResolution}};
+            vkCmdSetViewport(cmd, 0, 1, &vp);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+        }
+        recordCascade(cmd, cascade, casters[size_t(cascade)], resources, submission, bound);
+    }
+    vkCmdEndRendering(cmd);
+    transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+void ShadowPass::recordCascade(VkCommandBuffer cmd, int cascade, std::span<const DrawItem* const> casters,
+                               const ResourceManager& resources, DrawSubmission& submission, VkPipeline& bound) {
+    const VkPipelineLayout layout = mFrame.sceneLayout();
     // Depth only: the map holds the nearest depth whatever the order, so casters of one mesh and
     // pipeline (and, masked, material) merge wherever they are.
     std::vector<const DrawItem*> items;
@@ -148,7 +184,6 @@ void ShadowPass::record(VkCommandBuffer cmd, std::span<const DrawItem* const> ca
                         .variant = pipeline,
                         .mergeable = submission.instancing});
     }
-    VkPipeline bound = VK_NULL_HANDLE;
     for (const DrawBatch& b : batchDraws(items, keys, true, submission.instances)) {
         const DrawItem& d = *b.item;
         const GpuMesh* mesh = resources.mesh(d.mesh);
@@ -162,6 +197,7 @@ void ShadowPass::record(VkCommandBuffer cmd, std::span<const DrawItem* const> ca
             bound = pipeline;
         }
         gpu::DrawPush push{};
+        push.emissiveColor.w = float(cascade);
         if (masked) {
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &material->set, 0, nullptr);
             push.baseColor = material->desc.baseColor;
@@ -176,11 +212,6 @@ void ShadowPass::record(VkCommandBuffer cmd, std::span<const DrawItem* const> ca
         submission.counts.calls++;
         submission.counts.items += b.count;
     }
-    vkCmdEndRendering(cmd);
-    transitionImage(cmd, mMap, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 } // namespace penumbra
