@@ -147,34 +147,45 @@ float shadowFactorAt(vec3 p, vec3 n) {
     return shadowFilter(p.xy * 0.5 + 0.5, p.z, n, vec4(1.0));
 }
 
+// One of four uniform values by a cascade index: selects, not a dynamically indexed uniform array,
+// which lavapipe would load per invocation.
+vec4 cascadeValue(vec4 v0, vec4 v1, vec4 v2, vec4 v3, int i) {
+    return i == 0 ? v0 : (i == 1 ? v1 : (i == 2 ? v2 : v3));
+}
+
 // Cascade i's lookup of a point: shadowCoord()'s normal offset and bias in the cascade's texels.
-float cascadeLookup(int i, vec3 worldPos, vec3 n) {
-    float d = dot(n, frame.sunDirection.xyz);
-    float ndl = clamp(abs(d), 0.02, 1.0);
-    float tanTheta = min(sqrt(1.0 - ndl * ndl) / ndl, frame.shadowBias.z);
-    vec3 towardSun = d < 0.0 ? -n : n;
-    vec3 base = (frame.lightViewProj * vec4(worldPos + towardSun * frame.cascadeTexel[i].x, 1.0)).xyz;
-    vec4 a = frame.cascadeUv[i], z = frame.cascadeDepth[i];
-    float depth = base.z * z.x + z.y - (z.z + z.w * tanTheta);
-    return shadowFilter(base.xy * a.xy + a.zw, depth, n, vec4(z.x / (2.0 * a.xy), 2.0 * a.xy / z.x));
+// base: the point in the base map's light space, offset: the base-space shift of one world unit
+// of normal offset toward the sun, tanTheta: the slope factor.
+float cascadeLookup(int i, vec3 base, vec3 offset, float tanTheta, vec3 n) {
+    vec4 a = cascadeValue(frame.cascadeUv[0], frame.cascadeUv[1], frame.cascadeUv[2], frame.cascadeUv[3], i);
+    vec4 z = cascadeValue(frame.cascadeDepth[0], frame.cascadeDepth[1], frame.cascadeDepth[2], frame.cascadeDepth[3], i);
+    float normalOffset = cascadeValue(frame.cascadeTexel[0], frame.cascadeTexel[1], frame.cascadeTexel[2],
+                                      frame.cascadeTexel[3], i).x;
+    vec3 p = base + normalOffset * offset;
+    float depth = p.z * z.x + z.y - (z.z + z.w * tanTheta);
+    return shadowFilter(p.xy * a.xy + a.zw, depth, n, vec4(z.x / (2.0 * a.xy), 2.0 * a.xy / z.x));
 }
 
 // The cascade whose slice holds the point's view depth (split depths in frame.cascadeSplits),
 // blended into the next one over the last frame.cascadeInfo.y of its slice; lit beyond the last.
 float cascadeShadow(vec3 worldPos, vec3 n) {
     if (!kShadows) return 1.0;
-    if (dot(n, frame.sunDirection.xyz) <= 0.0) return 0.0;
+    float d = dot(n, frame.sunDirection.xyz);
+    if (d <= 0.0) return 0.0;
     float depth = -(frame.view * vec4(worldPos, 1.0)).z;
     if (depth > frame.cascadeSplits[kCascades - 1]) return 1.0;
     int i = 0;
-    for (int k = 0; k < kCascades - 1; ++k)
-        if (depth > frame.cascadeSplits[k]) i = k + 1;
-    float s = cascadeLookup(i, worldPos, n);
+    for (int k = 0; k < kCascades - 1; ++k) i += depth > frame.cascadeSplits[k] ? 1 : 0;
+    float ndl = clamp(d, 0.02, 1.0);
+    float tanTheta = min(sqrt(1.0 - ndl * ndl) / ndl, frame.shadowBias.z);
+    vec3 base = (frame.lightViewProj * vec4(worldPos, 1.0)).xyz;
+    vec3 offset = mat3(frame.lightViewProj) * n;
+    float s = cascadeLookup(i, base, offset, tanTheta, n);
     if (i + 1 < kCascades) {
         float end = frame.cascadeSplits[i];
         float start = i == 0 ? frame.cascadeInfo.z : frame.cascadeSplits[i - 1];
         float t = (end - depth) / max(frame.cascadeInfo.y * (end - start), 1e-30);
-        if (t < 1.0) s = mix(cascadeLookup(i + 1, worldPos, n), s, t);
+        if (t < 1.0) s = mix(cascadeLookup(i + 1, base, offset, tanTheta, n), s, t);
     }
     return s;
 }

@@ -153,9 +153,12 @@ protected:
         Entity ground = addObject(*plane, groundMaterial, {0, 0, 0});
         if (water) mScene.get<Render>(ground)->castShadows = false;
         const MaterialHandle red = material({0.8f, 0.2f, 0.1f}, 0.4f, 32.0f);
-        for (int i = 0; i < 12; ++i) addObject(*cube, red, {-6.0f + 1.1f * i, 1.0f, -4.0f - 3.0f * i}, {0.15f, 2.0f, 0.15f});
+        if (!water) // posts thinner than one map's texel: the water test compares with one map
+            for (int i = 0; i < 12; ++i)
+                addObject(*cube, red, {-6.0f + 1.1f * i, 1.0f, -4.0f - 3.0f * i}, {0.15f, 2.0f, 0.15f});
         for (int i = 0; i < 6; ++i) addObject(*cube, red, {8.0f - 7.0f * i, 3.0f, -20.0f - 8.0f * i}, {4.0f, 6.0f, 4.0f});
-        addSun(glm::vec3(0.6f, 0.7f, 0.35f), glm::vec3(1.0f), 2.0f);
+        // Over the water the sun stands behind the boxes: their shadows fall toward the camera.
+        addSun(water ? glm::vec3(0.3f, 0.6f, -0.8f) : glm::vec3(0.6f, 0.7f, 0.35f), glm::vec3(1.0f), 2.0f);
         return addCamera({0.0f, 2.5f, 6.0f}, {-2.0f, 0.0f, -20.0f});
     }
     static RenderSettings cascadeSettings(int cascades, bool snap) {
@@ -205,19 +208,19 @@ TEST_F(ShadowCascades, SnappingKeepsTheShadowTermBitIdenticalAcrossSubTexelCamer
 }
 
 TEST_F(ShadowCascades, FourCascadesInEveryLightPipelineAgreeWithOneMap) {
-    createRender(160, 90);
+    createRender(128, 72);
     Entity cam = buildScene(false);
+    RenderSettings one = cascadeSettings(1, true);
+    one.shadow.resolution = 1024;
+    const SceneView view = renderOnce(cam, one, {});
+    const std::vector<float> a = shadowTerm(view, one, glm::vec3(0.0f));
     for (int pipeline = 1; pipeline <= 4; ++pipeline)
         for (int deferredShading : {0, 1}) {
             if (deferredShading == 1 && pipeline != 3) continue;
-            RenderSettings one = cascadeSettings(1, true), four = cascadeSettings(4, true);
-            for (RenderSettings* s : {&one, &four}) {
-                s->lighting.pipeline = pipeline;
-                s->lighting.deferredShading = deferredShading;
-                s->shadow.resolution = 1024;
-            }
-            const SceneView view = renderOnce(cam, one, {});
-            const std::vector<float> a = shadowTerm(view, one, glm::vec3(0.0f));
+            RenderSettings four = cascadeSettings(4, true);
+            four.lighting.pipeline = pipeline;
+            four.lighting.deferredShading = deferredShading;
+            four.shadow.resolution = 512;
             const std::vector<float> b = shadowTerm(view, four, glm::vec3(0.0f));
             double diff = 0.0;
             size_t shadowed = 0;
@@ -231,10 +234,11 @@ TEST_F(ShadowCascades, FourCascadesInEveryLightPipelineAgreeWithOneMap) {
 }
 
 TEST_F(ShadowCascades, TheWaterTakesCascadedShadows) {
-    createRender(160, 90);
+    createRender(128, 72);
     Entity cam = buildScene(true);
     RenderSettings one = cascadeSettings(1, true), four = cascadeSettings(4, true);
     one.debugView = four.debugView = int(DebugView::None);
+    one.shadow.resolution = four.shadow.resolution = 1024;
     const SceneView view = renderOnce(cam, one, {});
     const std::vector<float> a = shadowTerm(view, one, glm::vec3(0.0f));
     const std::vector<float> b = shadowTerm(view, four, glm::vec3(0.0f));

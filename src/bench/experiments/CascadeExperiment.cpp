@@ -2,10 +2,11 @@
 // cascades: one shadow map against 2..4 cascades (shadow.cascades) in the `city` (1,560 blocks on
 // 2.4 km, a street of 0.2 m posts at the camera): misclassification of the shadow term against
 // the CPU ray tracer's hard shadow rays and against the path tracer's disc sun
-// (PathTracer::sunVisibility), the effective texel size on screen (shadow-map texels per screen
-// pixel at view depths 5, 50 and 500 m), and temporal shimmer: the mean per-pixel change of the
-// shadow term between frames of a slow pan (2 cm a frame) of the cascades' fit with the view held
-// still, so every pixel keeps its point (SceneView::cascadeFitShift); 0 with shadow.cascadeSnap.
+// (PathTracer::sunVisibility); the effective texel size on screen (the screen pixels one
+// shadow-map texel spans at view depths 5, 50 and 500 m; 0 beyond the last cascade); temporal
+// shimmer: the mean per-pixel change of the shadow term between frames of a slow pan (2 cm a
+// frame) of the cascades' fit with the view held still, so that every pixel keeps its point
+// (SceneView::cascadeFitShift); 0 with shadow.cascadeSnap.
 #include "app/CityScene.h"
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
@@ -50,8 +51,14 @@ public:
             for (const auto& n : counts)
                 for (const char* snap : {"on", "off"}) {
                     if (n == "1" && std::string(snap) == "off") continue; // one map does not follow the camera
-                    out.push_back({{"shadow.cascades", n}, {"shadow.resolution", r}, {"shadow.cascadeSnap", snap}});
+                    out.push_back({{"shadow.cascades", n}, {"shadow.resolution", r}, {"shadow.cascadeSnap", snap},
+                                   {"shadow.cascadeLambda", "0.75"}});
                 }
+        // The split scheme: more logarithmic puts the first cascade's far end nearer the camera.
+        for (const char* lambda : {"0.5", "0.9", "0.97"})
+            if (!quick || std::string(lambda) == "0.9")
+                out.push_back({{"shadow.cascades", "4"}, {"shadow.resolution", "1024"}, {"shadow.cascadeSnap", "on"},
+                               {"shadow.cascadeLambda", lambda}});
         return out;
     }
     Status setUp(BenchContext& c) override {
@@ -133,7 +140,7 @@ public:
                        {"soft_rmse", metrics::rmse(factor, mDiscVisibility, mask)},
                        {"shimmer", pixels > 0.0 ? shimmer / pixels : 0.0},
                        {"shimmer_pixels", pixels > 0.0 ? changed / pixels : 0.0}};
-        // Texels per pixel where the view is 5, 50 and 500 m deep, from the cascades the frame used.
+        // A texel's size in pixels where the view is 5, 50 and 500 m deep, from the frame's cascades.
         const ShadowPass::LightFit base = ShadowPass::fitLight(view.sunDirection, view.boundsMin, view.boundsMax);
         const uint32_t res = uint32_t(std::clamp(settings.shadow.resolution, 16, 8192));
         const CascadeSet set = fitCascades(base, view, settings.shadow, res, 5.0f);
@@ -147,7 +154,7 @@ public:
                 texel = depth > set.splits[size_t(set.count)] ? 0.0 : set.cascades[size_t(i)].texelWorld;
             }
             const double pixel = 2.0 * depth * tanY / double(c.height());
-            row.metrics.push_back({"texels_per_pixel_" + std::to_string(int(depth)) + "m", pixel / std::max(texel, 1e-9)});
+            row.metrics.push_back({"texel_px_" + std::to_string(int(depth)) + "m", texel / pixel});
         }
         for (int i = 0; i < kMaxCascades; ++i)
             row.metrics.push_back({"texel_m_c" + std::to_string(i),
