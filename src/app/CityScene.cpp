@@ -80,6 +80,9 @@ Status buildCityScene(SceneBuilder& b, LoadedScene& out) {
     out.yawDeg = 0.0f;
     out.pitchDeg = -10.0f;
     out.farPlane = 3000.0f;
+    // Over a 1.7 km view the uniform part of the default lambda (0.75) stretches the first
+    // cascade to 100 m; 0.9 ends it at 40 m (docs/accuracy.md, --bench cascades).
+    out.settings = {{"shadow.cascadeLambda", "0.9"}};
     return {};
 }
 

@@ -23,10 +23,11 @@ std::vector<CityBox> cityLayout();
 glm::vec3 cityAlbedo(int material);
 glm::vec2 cityPbr(int material);
 
-// `city`: 1,560 blocks 8..90 m tall on a 2.4 km square (one mesh, three materials: three
-// instanced draws) and a street of 2.5 m posts and benches in front of a camera at street level,
-// with a 3 km far plane. One shadow map over the whole city has texels ~1.2 m wide at 2048: the
-// posts' shadows vanish and the blocks' are ragged; cascades resolve both (docs/accuracy.md).
+// `city`: 1,600 blocks 8..90 m tall on a 2.4 km square (one cube mesh, three facade materials)
+// and a street of 2.5 m posts and benches in front of a camera at street level, with a 3 km far
+// plane and shadow.cascadeLambda 0.9. One 2048² shadow map over the whole city has texels 1.5 m
+// wide: the posts' shadows vanish and the blocks' are ragged; cascades resolve both
+// (docs/accuracy.md).
 Status buildCityScene(SceneBuilder& b, LoadedScene& out);
 
 } // namespace penumbra

@@ -230,7 +230,7 @@ std::vector<DemoSceneInfo> demoScenes() {
             {"lights", "many animated point and spot lights over blocks at night (lights.count, render.pipeline)"},
             {"engine", "2CylinderEngine (assimp test set, 121k triangles drawn) on a ground plane, filling the view"},
             {"shapes53k", "53k triangles in 12 meshes, normals only: the size of the reference shadow-mapping sample"},
-            {"city", "1,560 instanced blocks on 2.4 km with a street of posts at the camera: one shadow map fails, cascades do not"}};
+            {"city", "1,600 instanced blocks on 2.4 km with a street of posts at the camera: one shadow map fails, cascades do not"}};
 }
 
 Result<LoadedScene> buildDemoScene(const std::string& name, HierarchyContext& scene, RenderContext& render,

@@ -424,7 +424,15 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         for (int i = 0; i < cascadeCount; ++i) {
             if (cullCasters) {
                 const bool one = cascadeCount == 1;
-                reach.emplace(drawn.proj * drawn.view, one ? drawnLight.viewProj : uniforms.cascadeViewProj[i],
+                // A cascade shades only the receivers of its slice of the view: the frustum cut to it.
+                glm::mat4 proj = drawn.proj;
+                if (!one) {
+                    const ShadowCascade& c = cascadeSet.cascades[size_t(i)];
+                    const float n = std::max(c.sliceNear, 1e-4f), f = std::max(c.sliceFar, n * 1.0001f);
+                    proj[2][2] = f / (n - f);
+                    proj[3][2] = -(f * n) / (f - n);
+                }
+                reach.emplace(proj * drawn.view, one ? drawnLight.viewProj : uniforms.cascadeViewProj[i],
                               one ? shadowLookupMargin(settings, light, shadowRes)
                                   : cascadeLookupMargin(settings, cascadeSet.cascades[size_t(i)]),
                               settings.shadow.pcfRadius != PENUMBRA_SHADOW_PCSS, bounded ? &receiversMin : nullptr,

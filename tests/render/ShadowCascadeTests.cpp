@@ -207,6 +207,19 @@ TEST_F(ShadowCascades, SnappingKeepsTheShadowTermBitIdenticalAcrossSubTexelCamer
     }
 }
 
+// Each cascade draws only the casters that can shade receivers of its slice: the same image.
+TEST_F(ShadowCascades, CasterCullingPerCascadeKeepsTheImage) {
+    createRender(128, 72);
+    Entity cam = buildScene(false);
+    RenderSettings culled = cascadeSettings(4, true);
+    const SceneView view = renderOnce(cam, culled, {});
+    const std::vector<float> a = shadowTerm(view, culled, glm::vec3(0.0f));
+    EXPECT_GT(mRender->stats().passDraws[size_t(PassId::Shadow)].culled, 0u) << "the scene must let some casters be culled";
+    RenderSettings all = culled;
+    all.shadow.casterCulling = false;
+    EXPECT_EQ(differing(a, shadowTerm(view, all, glm::vec3(0.0f))), 0u);
+}
+
 TEST_F(ShadowCascades, FourCascadesInEveryLightPipelineAgreeWithOneMap) {
     createRender(128, 72);
     Entity cam = buildScene(false);

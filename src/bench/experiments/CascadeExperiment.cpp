@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// cascades: one shadow map against 2..4 cascades (shadow.cascades) in the `city` (1,560 blocks on
+// cascades: one shadow map against 2..4 cascades (shadow.cascades) in the `city` (1,600 blocks on
 // 2.4 km, a street of 0.2 m posts at the camera): misclassification of the shadow term against
 // the CPU ray tracer's hard shadow rays and against the path tracer's disc sun
 // (PathTracer::sunVisibility); the effective texel size on screen (the screen pixels one
