@@ -18,7 +18,9 @@ void releaseScene(LoadedScene& loaded, HierarchyContext& scene, RenderContext& r
 void addCameraAndSun(HierarchyContext& scene, LoadedScene& out) {
     out.camera = scene.createEntity("Camera");
     scene.add(out.camera, Transform{});
-    scene.add(out.camera, Camera{});
+    Camera camera;
+    if (out.farPlane > 0.0f) camera.farPlane = out.farPlane;
+    scene.add(out.camera, camera);
     out.entities.push_back(out.camera);
     out.sun = scene.createEntity("Sun");
     scene.add(out.sun, Transform{});
