@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -216,7 +218,11 @@ TEST(CliBinary, HelpPrintsUsageAndSucceeds) {
 TEST(CliBinary, ListScenesNamesEverySceneFileAndBuiltInScene) {
     const RunResult r = runPenumbra({"--list-scenes"});
     EXPECT_EQ(r.exitCode, kExitSuccess) << r;
-    EXPECT_EQ(r.out.rfind("default\n", 0), 0u) << r;
+    EXPECT_NE(r.out.find("default\n"), std::string::npos) << r;
+    std::vector<std::string> names;
+    for (size_t at = 0, end; (end = r.out.find('\n', at)) != std::string::npos; at = end + 1)
+        names.push_back(r.out.substr(at, end - at));
+    EXPECT_TRUE(std::is_sorted(names.begin(), names.end())) << "one name a line, in order\n" << r;
     for (const DemoSceneInfo& s : demoScenes())
         EXPECT_NE(r.out.find(std::string(s.name) + "\n"), std::string::npos) << s.name << "\n" << r;
 }
