@@ -25,7 +25,10 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/render/FrameUniformsBuilder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/LightingProfile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/SceneTargets.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/render/passes/PostPass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/graph/FrameGraph.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/post/PostChain.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/post/AutoExposureEffect.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/passes/post/ToneMapEffect.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/passes/HdrOverridePass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/FloorProbe.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/DrawBatches.cpp
@@ -99,6 +102,7 @@ list(APPEND PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ShadowExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/PenumbraExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/TonemapExperiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/ExposureExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/BrdfExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/AtmosphereExperiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench/experiments/IblExperiment.cpp

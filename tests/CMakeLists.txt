@@ -50,6 +50,7 @@ target_link_libraries(penumbra_test_support PUBLIC penumbra_core PRIVATE penumbr
 penumbra_add_test(NAME penumbra_core_tests LIBS penumbra_core penumbra_test_support SOURCES
   core/HandlePoolTests.cpp
   core/ParameterRegistryTests.cpp
+  core/PhysicalCameraTests.cpp
   core/ImageTests.cpp
   assets/GltfLoaderTests.cpp assets/GltfHostileFileTests.cpp assets/GltfHostileDataTests.cpp
   assets/GltfVersionTests.cpp

@@ -16,6 +16,8 @@ penumbra_add_test(NAME penumbra_render_tests LIBS penumbra_engine penumbra_test_
   render/PbrTests.cpp
   render/AtmosphereTests.cpp
   render/IblTests.cpp
+  render/FrameGraphTests.cpp
+  render/ExposureTests.cpp
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_window_tests LIBS penumbra_engine penumbra_test_support TIMEOUT 300 SOURCES

@@ -146,8 +146,24 @@ struct AtmosphereUniforms {
     vec4 aerial;         // x = depth range of the aerial-perspective froxels (km), y = their slices
 };
 
+// Automatic exposure: bins of the log-luminance histogram; the state buffer (std430) is
+// { vec4 values; uvec4 counts; uint bins[BINS]; uint lastBins[BINS]; } (AutoExposureEffect.h).
+#define PENUMBRA_EXPOSURE_BINS 128
+
+struct ExposureHistogramPush {
+    vec4 params; // x = cd/m^2 per HDR unit, y = the histogram's least EV100, z = bins per EV
+    ivec4 size;  // xy = the HDR image's size
+};
+
+struct ExposureAdaptPush {
+    vec4 window;  // x, y = low and high percentile as fractions, z, w = least and largest EV100
+    vec4 speed;   // x = rate toward brighter, y = toward darker (1/s), z = seconds since the last frame, w = compensation EV
+    vec4 units;   // x = cd/m^2 per HDR unit, y = the histogram's least EV100, z = bins per EV, w = 1: jump to the target
+    vec4 fallback; // x = EV100 kept while no frame has given a finite pixel (the physical camera's)
+};
+
 struct PostPush {
-    vec4 params;          // x = exposure multiplier (2^EV), y = tone mapper, z = white point (Reinhard, Hable), w = debug NaN view
+    vec4 params;          // x = exposure multiplier (manual and physical; auto reads the state buffer), y = tone mapper, z = white point (Reinhard, Hable), w = debug NaN view
     vec4 grading;         // x = hue shift (turns), y = saturation scale, z = value scale, w = 1 if grading is on
 };
 
@@ -159,6 +175,7 @@ static_assert(sizeof(penumbra::gpu::DrawPush) == 128); // the smallest maxPushCo
 static_assert(sizeof(penumbra::gpu::WaterUniforms) == 2 * 64 * 16 + 3 * 16);
 static_assert(PENUMBRA_MAX_WAVES == penumbra::kMaxGerstnerWaves);
 static_assert(sizeof(penumbra::gpu::PostPush) == 32);
+static_assert(sizeof(penumbra::gpu::ExposureAdaptPush) == 64);
 static_assert(sizeof(penumbra::gpu::AtmosphereUniforms) == 9 * 16);
 #endif
 

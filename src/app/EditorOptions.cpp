@@ -13,9 +13,13 @@ bool EditorOptions::parameterWidget(const Param& p) {
     const char* label = p.key.c_str();
     bool changed = false;
     switch (p.type) {
-    case ParamType::Float:
-        changed = ImGui::SliderFloat(label, static_cast<float*>(p.target), p.minValue, p.maxValue);
+    case ParamType::Float: {
+        float* target = static_cast<float*>(p.target);
+        float shown = *target * p.scale;
+        changed = ImGui::SliderFloat(label, &shown, p.minValue, p.maxValue);
+        if (changed) *target = shown / p.scale;
         break;
+    }
     case ParamType::Int:
         changed = ImGui::SliderInt(label, static_cast<int*>(p.target), int(p.minValue), int(p.maxValue));
         break;

@@ -39,6 +39,8 @@ RenderSettings ReferencePreview::beforeFrame(const ReferenceRequest& request, Re
     RenderSettings out = settings;
     if (mShown == ReferenceDisplay::Error) {
         out.post.exposureEv = 0.0f;
+        out.camera.mode = int(ExposureMode::Manual);
+        out.exposure.enabled = false;
         out.post.toneMapper = int(ToneMapper::None);
         out.post.hueShiftDeg = 0.0f;
         out.post.saturation = 1.0f;

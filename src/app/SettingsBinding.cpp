@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "app/SettingsBinding.h"
 
+#include "penumbra/render/PhysicalCamera.h"
+
 namespace penumbra {
 
 void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("sun.azimuth", &s.sun.azimuthDeg, -360.0f, 360.0f, "sun azimuth in degrees (0 = +Z, 90 = +X)");
     r.addFloat("sun.elevation", &s.sun.elevationDeg, -90.0f, 90.0f, "sun elevation above the horizon in degrees");
     r.addColor("sun.color", &s.sun.color, "sun colour (linear)");
-    r.addFloat("sun.intensity", &s.sun.intensity, 0.0f, 100.0f, "sun radiance scale");
+    r.addFloat("sun.intensity", &s.sun.intensity, 0.0f, 100.0f,
+               "sun radiance scale: what a white Lambertian surface facing the sun reflects, in 20000 cd/m2");
+    r.addScaledFloat("sun.illuminance", &s.sun.intensity, illuminanceLux(1.0f), 0.0f, illuminanceLux(100.0f),
+                     "sun illuminance in lux (sun.intensity in physical units; 100000 lx is a clear noon)");
     r.addColor("sun.ambientColor", &s.sun.ambientColor, "ambient (sky) colour");
     r.addFloat("sun.ambient", &s.sun.ambientIntensity, 0.0f, 10.0f, "ambient intensity");
     r.addFloat("sun.angularDiameter", &s.sun.angularDiameterDeg, 0.0f, 20.0f,
@@ -37,7 +42,25 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("shadow.slopeBias", &s.shadow.slopeBias, 0.0f, 20.0f, "slope-scaled depth bias in texels");
     r.addFloat("shadow.normalOffset", &s.shadow.normalOffset, 0.0f, 20.0f, "normal offset in texels");
 
-    r.addFloat("post.exposure", &s.post.exposureEv, -20.0f, 20.0f, "exposure in EV");
+    r.addFloat("post.exposure", &s.post.exposureEv, -20.0f, 20.0f,
+               "exposure in EV (manual); exposure compensation in EV (physical and auto)");
+    r.addEnum("camera.exposureMode", &s.camera.mode, {"manual", "physical", "auto"},
+              "manual: 2^post.exposure; physical: aperture, shutter time and ISO (EV100); auto: EV100 from the image's "
+              "luminance histogram");
+    r.addFloat("camera.aperture", &s.camera.aperture, 0.5f, 64.0f, "physical camera: f-number");
+    r.addFloat("camera.shutterTime", &s.camera.shutterTime, 1e-5f, 60.0f, "physical camera: shutter time in seconds");
+    r.addFloat("camera.iso", &s.camera.iso, 10.0f, 409600.0f, "physical camera: sensitivity (ISO)");
+    r.addBool("exposure.auto", &s.exposure.enabled, "automatic exposure (the same as camera.exposureMode=auto)");
+    r.addFloat("exposure.lowPercent", &s.exposure.lowPercent, 0.0f, 100.0f,
+               "auto exposure: the darkest pixels left out, in percent");
+    r.addFloat("exposure.highPercent", &s.exposure.highPercent, 0.0f, 100.0f,
+               "auto exposure: pixels above this percentile left out");
+    r.addFloat("exposure.minEv", &s.exposure.minEv, -20.0f, 30.0f, "auto exposure: least EV100");
+    r.addFloat("exposure.maxEv", &s.exposure.maxEv, -20.0f, 30.0f, "auto exposure: largest EV100");
+    r.addFloat("exposure.speedUp", &s.exposure.speedUp, 0.0f, 100.0f,
+               "auto exposure: adaptation rate per second toward a brighter scene");
+    r.addFloat("exposure.speedDown", &s.exposure.speedDown, 0.0f, 100.0f,
+               "auto exposure: adaptation rate per second toward a darker scene");
     r.addEnum("tonemap.operator", &s.post.toneMapper, {"aces", "reinhard", "none", "hable", "neutral"},
               "tone-mapping operator (ACES Narkowicz fit, extended Reinhard, clamp, Hable/Uncharted 2, Khronos PBR Neutral)");
     r.addFloat("tonemap.whitePoint", &s.post.whitePoint, 0.1f, 100.0f, "white point of extended Reinhard and Hable");

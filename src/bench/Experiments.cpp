@@ -18,6 +18,7 @@ std::unique_ptr<Experiment> makeFloorExperiment();
 std::unique_ptr<Experiment> makeContentExperiment();
 std::unique_ptr<Experiment> makeReferenceExperiment();
 std::unique_ptr<Experiment> makeAmbientExperiment();
+std::unique_ptr<Experiment> makeExposureExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -36,6 +37,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeContentExperiment());
     out.push_back(makeReferenceExperiment());
     out.push_back(makeAmbientExperiment());
+    out.push_back(makeExposureExperiment());
     return out;
 }
 

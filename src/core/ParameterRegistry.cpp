@@ -108,7 +108,7 @@ Status setFloat(const Param& param, std::string_view text) {
     float asFloat = representable ? static_cast<float>(value) : 0.0f;
     if (!representable || asFloat < param.minValue || asFloat > param.maxValue)
         return paramError(param, concat({"value ", text, " is out of range ", formatRange(param)}));
-    *static_cast<float*>(param.target) = asFloat;
+    *static_cast<float*>(param.target) = param.scale == 1.0f ? asFloat : asFloat / param.scale;
     return Status::success();
 }
 
@@ -237,6 +237,13 @@ void ParameterRegistry::addFloat(std::string key, float* target, float minValue,
     add(Param{std::move(key), ParamType::Float, target, minValue, maxValue, {}, std::move(description)});
 }
 
+void ParameterRegistry::addScaledFloat(std::string key, float* target, float scale, float minValue, float maxValue,
+                                       std::string description) {
+    assert(std::isfinite(scale) && scale > 0.0f);
+    assert(std::isfinite(minValue) && std::isfinite(maxValue) && minValue <= maxValue);
+    add(Param{std::move(key), ParamType::Float, target, minValue, maxValue, {}, std::move(description), scale});
+}
+
 void ParameterRegistry::addInt(std::string key, int* target, int minValue, int maxValue, std::string description) {
     assert(minValue <= maxValue);
     assert(minValue >= -kMaxExactInt && maxValue <= kMaxExactInt && "int range must be exact as float");
@@ -296,7 +303,7 @@ std::optional<std::string> ParameterRegistry::get(std::string_view key) const {
     const Param* param = find(key);
     if (param == nullptr) return std::nullopt;
     switch (param->type) {
-    case ParamType::Float: return formatFloat(*static_cast<const float*>(param->target));
+    case ParamType::Float: return formatFloat(*static_cast<const float*>(param->target) * param->scale);
     case ParamType::Int: return std::to_string(*static_cast<const int*>(param->target));
     case ParamType::Bool: return std::string(*static_cast<const bool*>(param->target) ? "true" : "false");
     case ParamType::Enum: {

@@ -63,15 +63,10 @@ constexpr uint32_t kMinInstances = 1024;
 FrameResources::FrameResources(VulkanDevice& device, GpuResources& resources) : mDevice(device), mResources(resources) {
     mFrameLayout = createSetLayout(device, kFrameBindings, "penumbra.layout.frame");
     mMaterialLayout = createSetLayout(device, materialBindings(), "penumbra.layout.material");
-    mPostLayout = createSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
-                                  "penumbra.layout.post");
     mSceneLayout = createPipelineLayout(device, {mFrameLayout, mMaterialLayout}, {sizeof(gpu::DrawPush), kGraphics},
                                         "penumbra.pipelineLayout.scene");
     mComputeSetLayout = createSetLayout(device, kComputeBindings, "penumbra.layout.lightCompute");
     mComputeLayout = createPipelineLayout(device, {mFrameLayout, mComputeSetLayout}, {0, 0}, "penumbra.pipelineLayout.lightCompute");
-    mPostPipelineLayout = createPipelineLayout(device, {mPostLayout},
-                                               {sizeof(gpu::PostPush), VK_SHADER_STAGE_FRAGMENT_BIT},
-                                               "penumbra.pipelineLayout.post");
     mPool = createDescriptorPool(device, kFrameBindings, kFramesInFlight, "penumbra.pool.frame");
     createDfgLut();
     mCapture = resources.createBuffer(kCaptureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::Readback,
@@ -108,12 +103,10 @@ FrameResources::~FrameResources() {
     vkDestroySampler(dev, mDfgSampler, nullptr);
     vkDestroyDescriptorPool(dev, mPool, nullptr);
     vkDestroyPipelineLayout(dev, mSceneLayout, nullptr);
-    vkDestroyPipelineLayout(dev, mPostPipelineLayout, nullptr);
     vkDestroyPipelineLayout(dev, mComputeLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev, mComputeSetLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev, mFrameLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev, mMaterialLayout, nullptr);
-    vkDestroyDescriptorSetLayout(dev, mPostLayout, nullptr);
 }
 
 

@@ -24,9 +24,7 @@ public:
 
     VkDescriptorSetLayout frameSetLayout() const { return mFrameLayout; }
     VkDescriptorSetLayout materialSetLayout() const { return mMaterialLayout; }
-    VkDescriptorSetLayout postSetLayout() const { return mPostLayout; }
     VkPipelineLayout sceneLayout() const { return mSceneLayout; }
-    VkPipelineLayout postLayout() const { return mPostPipelineLayout; }
     VkDescriptorSetLayout computeSetLayout() const { return mComputeSetLayout; }
     VkPipelineLayout computeLayout() const { return mComputeLayout; } // frame set + compute set
     static const std::vector<BindingDesc>& computeBindings();
@@ -67,9 +65,7 @@ private:
     GpuResources& mResources;
     VkDescriptorSetLayout mFrameLayout = VK_NULL_HANDLE;
     VkDescriptorSetLayout mMaterialLayout = VK_NULL_HANDLE;
-    VkDescriptorSetLayout mPostLayout = VK_NULL_HANDLE;
     VkPipelineLayout mSceneLayout = VK_NULL_HANDLE;
-    VkPipelineLayout mPostPipelineLayout = VK_NULL_HANDLE;
     VkDescriptorSetLayout mComputeSetLayout = VK_NULL_HANDLE;
     VkPipelineLayout mComputeLayout = VK_NULL_HANDLE;
     VkDescriptorPool mPool = VK_NULL_HANDLE;

@@ -23,7 +23,8 @@
 #include "render/ResourceManager.h"
 #include "render/passes/ImGuiOverlay.h"
 #include "render/passes/HdrOverridePass.h"
-#include "render/passes/PostPass.h"
+#include "render/passes/post/AutoExposureEffect.h"
+#include "render/passes/post/PostChain.h"
 #include "render/passes/ScenePass.h"
 #include "render/passes/ShadowPass.h"
 #include "render/shader/ShaderLibrary.h"
@@ -104,7 +105,7 @@ Status RenderContext::init() {
         shaderDir(), mConfig.shaderCacheDir.empty() ? defaultShaderCacheDir() : mConfig.shaderCacheDir, mLog);
     // Compile every built-in shader up front: a broken shader tree is a start-up error, not an abort.
     for (const char* name : {"scene.vert", "scene.frag", "gbuffer.frag", "shadow.vert", "fullscreen.vert", "sky.vert",
-                             "sky.frag", "post.frag", "light_tiles.comp", "light_clusters.comp", "deferred.comp", "deferred.frag",
+                             "sky.frag", "post.frag", "exposure_histogram.comp", "exposure_adapt.comp", "light_tiles.comp", "light_clusters.comp", "deferred.comp", "deferred.frag",
                              "atmosphere_transmittance.comp", "atmosphere_multiscatter.comp", "atmosphere_skyview.comp",
                              "atmosphere_aerial.comp", "atmosphere_irradiance.comp", "ibl_environment.comp",
                              "ibl_sh.comp", "ibl_irradiance.comp", "ibl_prefilter.comp"})
@@ -127,9 +128,8 @@ Status RenderContext::init() {
     mLightingProfile = profileForDevice(mConfig.lightingProfiles, mDevice->info().name);
     mLog.info("render", "light pipeline profile for " + mDevice->info().name + ": '" + mLightingProfile.device +
                             "' from " + mLightingProfile.source);
-    mPostPass = std::make_unique<PostPass>(*mDevice, *mPipelines, *mFrameResources);
+    mPostChain = std::make_unique<PostChain>(*mDevice, *mResources, *mPipelines);
     mHdrOverride = std::make_unique<HdrOverridePass>(*mResources);
-    mPostPass->setInput(mTargets->hdr());
     if (mConfig.ui) mOverlay = std::make_unique<ImGuiOverlay>(*mDevice, *mResources, mFrames->targetFormat());
     return {};
 }
@@ -151,7 +151,7 @@ RenderContext::~RenderContext() {
     // Reverse creation order; every member below needs the device.
     mOverlay.reset();
     mFloorProbe.reset();
-    mPostPass.reset();
+    mPostChain.reset();
     mHdrOverride.reset();
     mIbl.reset();
     mAtmosphere.reset();
@@ -320,7 +320,6 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
         // rare and keeps the descriptor sets that point at the targets simple.
         mFrames->waitIdle();
         mTargets->resize(extent);
-        mPostPass->setInput(mTargets->hdr());
     }
 
     // Light lists: what the frame that last used this slot reported; lists that overflowed grow.
@@ -430,8 +429,13 @@ bool RenderContext::renderFrame(const SceneView& view, const RenderSettings& set
     recordScene(*frame, plan, drawn, settings, shadowsOn, capture.countLights, instances);
     LightBuffers::recordHostRead(cmd);
     mHdrOverride->record(cmd, mTargets->hdr());
+    // Auto exposure adapts over the scene's time; a frame at the same (or an earlier) time, or
+    // the first, counts as 1/60 s.
+    const double dt = view.time - mLastFrameTime;
+    mLastFrameTime = view.time;
     mFrames->beginPass(*frame, uint32_t(PassId::Post));
-    mPostPass->record(cmd, frame->target, settings.post);
+    mPostChain->record(cmd, frame->index, mTargets->hdr(), frame->target, settings,
+                       dt > 0.0 && dt < 1.0 ? float(dt) : 1.0f / 60.0f, mFrames->graveyard());
     mFrames->endPass(*frame, uint32_t(PassId::Post));
 
     Readback readback(*mResources);
@@ -466,6 +470,21 @@ void RenderContext::setHdrOverride(const ImageF& image) {
     mFrames->waitIdle(); // a frame in flight may be copying the staged image
     mHdrOverride->set(image);
 }
+
+ExposureReadout RenderContext::exposureReadout() {
+    mFrames->waitIdle();
+    const ExposureStateData& state = mPostChain->autoExposure().state();
+    ExposureReadout out;
+    out.ev100 = state.values.x;
+    out.scale = state.values.y;
+    out.targetEv100 = state.values.z;
+    out.adapted = state.values.w != 0.0f;
+    out.pixels = state.counts.x;
+    out.histogram.assign(std::begin(state.lastBins), std::end(state.lastBins));
+    return out;
+}
+
+std::vector<std::string> RenderContext::postSchedule() const { return mPostChain->schedule(); }
 
 IblImages RenderContext::captureIbl() {
     mFrames->waitIdle();

@@ -28,6 +28,9 @@ struct Param {
     float maxValue = 0.0f;
     std::vector<std::string> enumNames;
     std::string description;
+    // Float: the value as text (set, get, the range, the editor) is *target times scale, so one
+    // field can be offered in a second unit (sun.illuminance in lux is sun.intensity's field).
+    float scale = 1.0f;
 };
 
 // Binds dotted keys ("shadow.resolution") to fields of caller-owned settings structs, for
@@ -37,6 +40,9 @@ struct Param {
 class ParameterRegistry {
 public:
     void addFloat(std::string key, float* target, float minValue, float maxValue, std::string description = {});
+    // As addFloat, with the value as text being *target * scale (scale > 0); the range is in those units.
+    void addScaledFloat(std::string key, float* target, float scale, float minValue, float maxValue,
+                        std::string description = {});
     // |minValue|, |maxValue| <= 2^24 so that Param's float range is exact.
     void addInt(std::string key, int* target, int minValue, int maxValue, std::string description = {});
     void addBool(std::string key, bool* target, std::string description = {});

@@ -42,7 +42,7 @@ class LightBuffers;
 struct Frame;
 struct LightPlan;
 class FloorProbe;
-class PostPass;
+class PostChain;
 class HdrOverridePass;
 class ImGuiOverlay;
 class InstanceWriter;
@@ -118,6 +118,16 @@ struct RenderStats {
     std::array<PassCounters, static_cast<size_t>(PassId::Count)> passCounters{};
 };
 
+// RenderContext::exposureReadout().
+struct ExposureReadout {
+    float ev100 = 0.0f;
+    float scale = 0.0f;
+    float targetEv100 = 0.0f;
+    bool adapted = false;
+    uint32_t pixels = 0; // finite pixels binned
+    std::vector<uint32_t> histogram;
+};
+
 // What renderFrame() should copy back to the CPU (slow: it waits for the frame to finish).
 struct CaptureRequest {
     bool display = false; // the tone-mapped image as shown, sRGB
@@ -175,6 +185,12 @@ public:
     // environment cube (mip 0), the SH9 irradiance map (E / pi) and each prefiltered mip.
     IblImages captureIbl();
     const std::vector<glm::vec4>& capturedPositions() const { return mCapturedPositions; }
+    // Automatic exposure's state after the last frame (waits for the device): the adapted EV100,
+    // the multiplier the tone mapper used, the target EV100 of the frame's histogram, whether it
+    // has adapted at all, and that histogram (bins over [histogramMinEv, histogramMaxEv]).
+    ExposureReadout exposureReadout();
+    // The post chain's passes of the last frame, in the order they ran.
+    std::vector<std::string> postSchedule() const;
 
     // Runs one device micro-benchmark (`--bench floor`) in `frames` frames of its own, each
     // waited for: GPU ms of each frame's probe and the pipeline statistics of the last.
@@ -234,7 +250,8 @@ private:
     std::unique_ptr<IblPass> mIbl;
     std::unique_ptr<LightBuffers> mLightBuffers;
     LightingProfile mLightingProfile;
-    std::unique_ptr<PostPass> mPostPass;
+    std::unique_ptr<PostChain> mPostChain;
+    double mLastFrameTime = -1.0; // SceneView::time of the last frame (auto exposure's time step)
     std::unique_ptr<HdrOverridePass> mHdrOverride;
     std::unique_ptr<FloorProbe> mFloorProbe; // made on first use
     std::unique_ptr<ImGuiOverlay> mOverlay;

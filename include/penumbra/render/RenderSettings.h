@@ -66,8 +66,37 @@ struct ShadowSettings {
     float normalOffset = 0.75f;  // receiver moved along its normal before the lookup
 };
 
+// How the post chain's exposure is found (PhysicalCamera.h): manual = 2^post.exposure;
+// physical = the camera's aperture, shutter time and ISO (EV100), post.exposure as compensation;
+// auto = EV100 from the frame's luminance histogram (AutoExposureSettings), adapted over time.
+enum class ExposureMode : int { Manual = 0, Physical = 1, Auto = 2 };
+
+// A physical camera (Lagarde and de Rousiers 2014, Filament): EV100 = log2(N^2 / t * 100 / S).
+struct CameraExposureSettings {
+    int mode = static_cast<int>(ExposureMode::Manual); // today's images: 2^post.exposure
+    float aperture = 16.0f;           // f-number N
+    float shutterTime = 1.0f / 125.0f; // seconds
+    float iso = 100.0f;               // sensitivity S
+};
+
+// Automatic exposure: a log-luminance histogram of the HDR image (bins over EV100
+// [histogramMinEv, histogramMaxEv]), the mean EV100 of the pixels between two percentiles of it,
+// clamped to [minEv, maxEv], approached exponentially (rate per second: faster brightening the
+// image than darkening it, as eyes do). post.exposure is its compensation.
+struct AutoExposureSettings {
+    bool enabled = false;        // the same as camera.exposureMode=auto
+    float lowPercent = 10.0f;    // pixels darker than this percentile are left out
+    float highPercent = 90.0f;   // pixels brighter than this percentile are left out
+    float minEv = -6.0f;         // EV100 bounds of the adapted exposure
+    float maxEv = 22.0f;
+    float speedUp = 3.0f;        // 1/s, toward a brighter scene (exposure falls)
+    float speedDown = 1.0f;      // 1/s, toward a darker scene (exposure rises)
+    float histogramMinEv = -8.0f;
+    float histogramMaxEv = 24.0f;
+};
+
 struct PostSettings {
-    float exposureEv = 0.0f;
+    float exposureEv = 0.0f; // manual: the exposure in EV; physical and auto: compensation
     int toneMapper = static_cast<int>(ToneMapper::Aces);
     float whitePoint = 4.0f; // extended Reinhard and Hable: the input that maps to white
     bool nanView = false;
@@ -149,6 +178,8 @@ struct RenderSettings {
     MaterialSettings material;
     ShadowSettings shadow;
     PostSettings post;
+    CameraExposureSettings camera;
+    AutoExposureSettings exposure;
     SkySettings sky;
     AtmosphereSettings atmosphere;
     IblSettings ibl;
