@@ -152,7 +152,7 @@ struct AtmosphereUniforms {
 
 struct ExposureHistogramPush {
     vec4 params; // x = cd/m^2 per HDR unit, y = the histogram's least EV100, z = bins per EV
-    ivec4 size;  // xy = the HDR image's size
+    ivec4 size;  // xy = the HDR image's size, z = pixels between samples in x and y
 };
 
 struct ExposureAdaptPush {

@@ -59,6 +59,8 @@ void bindSettings(ParameterRegistry& r, RenderSettings& s, CameraSettings& c) {
     r.addFloat("exposure.maxEv", &s.exposure.maxEv, -20.0f, 30.0f, "auto exposure: largest EV100");
     r.addFloat("exposure.speedUp", &s.exposure.speedUp, 0.0f, 100.0f,
                "auto exposure: adaptation rate per second toward a brighter scene");
+    r.addInt("exposure.histogramStride", &s.exposure.histogramStride, 1, 64,
+             "auto exposure: the histogram reads every n-th pixel in x and y");
     r.addFloat("exposure.speedDown", &s.exposure.speedDown, 0.0f, 100.0f,
                "auto exposure: adaptation rate per second toward a darker scene");
     r.addEnum("tonemap.operator", &s.post.toneMapper, {"aces", "reinhard", "none", "hable", "neutral"},

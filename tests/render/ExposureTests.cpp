@@ -25,6 +25,7 @@ protected:
         mCamera = addCamera({0, 0, 1}, {0, 0, 0}, 60.0f);
         mSettings.sky.enabled = false;
         mSettings.shadow.enabled = false;
+        mSettings.exposure.histogramStride = 1; // every pixel counted (the default reads a quarter)
     }
     static ImageF image(const std::function<glm::vec3(uint32_t, uint32_t)>& pixel) {
         ImageF img;
@@ -52,8 +53,9 @@ protected:
         const AutoExposureSettings& s = mSettings.exposure;
         const double perEv = kBins / double(s.histogramMaxEv - s.histogramMinEv);
         CpuExposure out;
-        for (uint32_t y = 0; y < hdr.height; ++y)
-            for (uint32_t x = 0; x < hdr.width; ++x) {
+        const uint32_t stride = uint32_t(s.histogramStride);
+        for (uint32_t y = 0; y < hdr.height; y += stride)
+            for (uint32_t x = 0; x < hdr.width; x += stride) {
                 const glm::dvec3 c = glm::max(glm::dvec3(glm::vec3(hdr.at(x, y))), glm::dvec3(0.0));
                 const double nits = (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) * kNitsPerUnit;
                 if (!std::isfinite(nits)) continue;
@@ -112,21 +114,27 @@ TEST_F(Exposure, PhysicalCameraScalesByEv100) {
 
 TEST_F(Exposure, AutoMatchesTheCpuHistogramOfTheSameFrame) {
     mSettings.exposure.enabled = true;
-    const ExposureReadout r = frame(image(spread), 0.0, true);
-    const CpuExposure cpu = reference(mRender->capturedHdr());
-    ASSERT_EQ(r.histogram.size(), size_t(kBins));
-    EXPECT_EQ(r.pixels, cpu.pixels);
-    uint32_t moved = 0; // pixels on a bin edge may fall either side in float
-    for (int b = 0; b < kBins; ++b) moved += uint32_t(std::abs(int(r.histogram[size_t(b)]) - int(cpu.bins[size_t(b)])));
-    EXPECT_LE(moved, 2u);
-    EXPECT_TRUE(r.adapted);
-    EXPECT_NEAR(r.targetEv100, cpu.target, 0.01);
-    EXPECT_EQ(r.ev100, r.targetEv100); // the first frame jumps to its target
-    EXPECT_NEAR(r.scale, scaleAt(r.ev100, 0.0f), 1e-4f * r.scale);
-    // The tone mapper used that multiplier.
-    for (auto [x, y] : {std::pair{3u, 3u}, std::pair{20u, 9u}}) {
-        const float hdr = mRender->capturedHdr().at(x, y).r;
-        EXPECT_NEAR(int(mRender->capturedDisplay().pixel(x, y)[0]), int(toUnorm8(linearToSrgb(acesNarkowicz(hdr * r.scale)))), 1);
+    for (int stride : {1, 2, 3}) {
+        mSettings.exposure.histogramStride = stride;
+        mSettings.exposure.enabled = false; // off and on again: the next frame jumps to its target
+        frame(image(spread), 0.0);
+        mSettings.exposure.enabled = true;
+        const ExposureReadout r = frame(image(spread), 0.0, true);
+        const CpuExposure cpu = reference(mRender->capturedHdr());
+        ASSERT_EQ(r.histogram.size(), size_t(kBins));
+        EXPECT_EQ(r.pixels, cpu.pixels);
+        uint32_t moved = 0; // pixels on a bin edge may fall either side in float
+        for (int b = 0; b < kBins; ++b) moved += uint32_t(std::abs(int(r.histogram[size_t(b)]) - int(cpu.bins[size_t(b)])));
+        EXPECT_LE(moved, 2u);
+        EXPECT_TRUE(r.adapted);
+        EXPECT_NEAR(r.targetEv100, cpu.target, 0.01);
+        EXPECT_EQ(r.ev100, r.targetEv100); // the first frame jumps to its target
+        EXPECT_NEAR(r.scale, scaleAt(r.ev100, 0.0f), 1e-4f * r.scale);
+        // The tone mapper used that multiplier.
+        for (auto [x, y] : {std::pair{3u, 3u}, std::pair{20u, 9u}}) {
+            const float hdr = mRender->capturedHdr().at(x, y).r;
+            EXPECT_NEAR(int(mRender->capturedDisplay().pixel(x, y)[0]), int(toUnorm8(linearToSrgb(acesNarkowicz(hdr * r.scale)))), 1);
+        }
     }
 }
 

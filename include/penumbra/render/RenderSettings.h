@@ -91,6 +91,9 @@ struct AutoExposureSettings {
     float maxEv = 22.0f;
     float speedUp = 3.0f;        // 1/s, toward a brighter scene (exposure falls)
     float speedDown = 1.0f;      // 1/s, toward a darker scene (exposure rises)
+    // The histogram reads every histogramStride-th pixel in x and y (1: all of them; 2 costs a
+    // quarter of that: 9 against 35 ms at 1280x720 on lavapipe).
+    int histogramStride = 2;
     float histogramMinEv = -8.0f;
     float histogramMaxEv = 24.0f;
 };

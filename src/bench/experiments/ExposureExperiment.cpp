@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // exposure: automatic exposure after a step from a dark (0.5 cd/m^2) to a bright (5000 cd/m^2)
 // image, 13.3 EV, at 30 frames a second: the time until the exposure is within 0.05 EV of the
-// bright image's target, the overshoot past it, and the flicker (largest frame-to-frame change)
-// over the 30 static frames after that; plus the post chain's cost on the bright image, with the
+// bright image's target, until it has settled on it exactly, the overshoot past it, and the
+// flicker (largest frame-to-frame change) over the 30 static frames after settling; plus the post chain's cost on the bright image, with the
 // histogram passes (exposure.auto on) and without (off, the baseline).
 #include "bench/BenchContext.h"
 #include "bench/Experiment.h"
@@ -60,7 +60,8 @@ public:
         r.setHdrOverride(mBright);
         c.measure(mCamera, row, {});
         if (!c.settings().exposure.enabled) {
-            row.metrics = {{"speed_up", 0.0}, {"convergence_s", 0.0}, {"overshoot_ev", 0.0}, {"flicker_ev", 0.0}};
+            row.metrics = {{"speed_up", 0.0}, {"convergence_s", 0.0}, {"settled_s", 0.0}, {"overshoot_ev", 0.0},
+                           {"flicker_ev", 0.0}};
             r.setHdrOverride({});
             return {};
         }
@@ -77,23 +78,25 @@ public:
         c.settings().exposure.enabled = true;
         step();
         r.setHdrOverride(mBright);
-        double overshoot = 0.0, flicker = 0.0, converged = -1.0;
+        double overshoot = 0.0, flicker = 0.0, converged = -1.0, settled = -1.0;
         float previous = 0.0f;
         int still = 0;
         for (int k = 1; k <= kMaxFrames && still < kStaticFrames; ++k) {
             const ExposureReadout e = step();
             overshoot = std::max(overshoot, double(e.ev100 - e.targetEv100));
-            if (converged >= 0.0) {
+            if (converged < 0.0 && std::abs(e.ev100 - e.targetEv100) <= kConverged) converged = k * kFrameTime;
+            if (settled >= 0.0) {
                 flicker = std::max(flicker, double(std::abs(e.ev100 - previous)));
                 still++;
-            } else if (std::abs(e.ev100 - e.targetEv100) <= kConverged) {
-                converged = k * kFrameTime;
+            } else if (e.ev100 == e.targetEv100) {
+                settled = k * kFrameTime;
             }
             previous = e.ev100;
         }
         r.setHdrOverride({});
         row.metrics = {{"speed_up", c.settings().exposure.speedUp},
                        {"convergence_s", converged},
+                       {"settled_s", settled},
                        {"overshoot_ev", overshoot},
                        {"flicker_ev", flicker}};
         return {};

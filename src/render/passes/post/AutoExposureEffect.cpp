@@ -71,18 +71,21 @@ void AutoExposureEffect::declare(PostFrame& f) {
     const float binsPerEv = float(PENUMBRA_EXPOSURE_BINS) / (maxEv - minEv);
     const VkDescriptorSet set = mSets[f.frameIndex];
     const FrameGraph::Id hdr = f.hdr;
+    const int stride = std::clamp(s.histogramStride, 1, 64);
     gpu::ExposureHistogramPush histogram{};
     histogram.params = {kNitsPerUnit, minEv, binsPerEv, 0.0f};
     f.graph.addPass("exposure.histogram",
                     {{hdr, GraphAccess::SampledCompute}, {f.exposureState, GraphAccess::StorageReadWriteCompute}},
-                    [this, set, hdr, histogram](VkCommandBuffer cmd, const FrameGraph& g) mutable {
+                    [this, set, hdr, histogram, stride](VkCommandBuffer cmd, const FrameGraph& g) mutable {
                         const GraphImage& image = g.image(hdr);
                         writeImage(mDevice, set, 0, image.view, mSampler);
-                        histogram.size = {int(image.extent.width), int(image.extent.height), 0, 0};
+                        histogram.size = {int(image.extent.width), int(image.extent.height), stride, 0};
                         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipelines.get(mHistogram));
                         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLayout, 0, 1, &set, 0, nullptr);
                         vkCmdPushConstants(cmd, mLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(histogram), &histogram);
-                        vkCmdDispatch(cmd, (image.extent.width + 15) / 16, (image.extent.height + 15) / 16, 1);
+                        // 16x16 invocations of 4x4 samples each (exposure_histogram.comp).
+                        const uint32_t span = 64u * uint32_t(stride);
+                        vkCmdDispatch(cmd, (image.extent.width + span - 1) / span, (image.extent.height + span - 1) / span, 1);
                     });
     const float lo = std::clamp(s.lowPercent, 0.0f, 100.0f) / 100.0f;
     gpu::ExposureAdaptPush adapt{};
