@@ -20,6 +20,7 @@ std::unique_ptr<Experiment> makeContentExperiment();
 std::unique_ptr<Experiment> makeReferenceExperiment();
 std::unique_ptr<Experiment> makeAmbientExperiment();
 std::unique_ptr<Experiment> makeConvergenceExperiment();
+std::unique_ptr<Experiment> makeExposureExperiment();
 
 std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     std::vector<std::unique_ptr<Experiment>> out;
@@ -40,6 +41,7 @@ std::vector<std::unique_ptr<Experiment>> makeExperiments() {
     out.push_back(makeReferenceExperiment());
     out.push_back(makeAmbientExperiment());
     out.push_back(makeConvergenceExperiment());
+    out.push_back(makeExposureExperiment());
     return out;
 }
 
