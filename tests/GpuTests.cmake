@@ -36,6 +36,7 @@ penumbra_add_test(NAME penumbra_scene_tests LIBS penumbra_engine penumbra_test_s
   support/HeadlessFixture.cpp
 )
 penumbra_add_test(NAME penumbra_bench_tests LIBS penumbra_engine SOURCES
+  bench/AdaptiveTruthTests.cpp
   bench/ShadowExperimentTests.cpp
   bench/PenumbraExperimentTests.cpp
   bench/QualityAutoTests.cpp

@@ -4,12 +4,29 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace penumbra {
+namespace {
+
+uint64_t mix(uint64_t h, uint64_t v) {
+    h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h ^= h >> 31;
+    h *= 0xBF58476D1CE4E5B9ull;
+    return h ^ (h >> 29);
+}
+
+uint64_t batchKey(uint64_t sceneKey, uint64_t seed, uint32_t samples) { return mix(mix(sceneKey, seed), samples); }
+
+} // namespace
 
 AdaptiveTruth::AdaptiveTruth(const PathTracer& tracer, PathTracerOptions options, uint32_t initialSamples,
-                             uint32_t maxSamples)
+                             uint32_t maxSamples, TruthCache cache)
     : mTracer(&tracer), mOptions(std::move(options)), mMax(std::max(maxSamples, initialSamples)) {
+    if (cache.cache && cache.scene) {
+        mCache = cache.cache;
+        mSceneKey = ReferenceCache::key(*cache.scene, mOptions, 0);
+    }
     const size_t n = size_t(mOptions.width) * mOptions.height * 4;
     mSum.assign(n, 0.0);
     mVar.assign(n, 0.0);
@@ -22,7 +39,16 @@ void AdaptiveTruth::trace(uint32_t samples) {
     options.samplesPerPixel = samples;
     // The first batch is exactly what one render at the options' seed gives.
     options.seed = mOptions.seed + 0x9E3779B97F4A7C15ull * mBatches;
-    const PathTracedImage part = mTracer->render(options);
+    PathTracedImage part;
+    const uint64_t key = mCache ? batchKey(mSceneKey, options.seed, samples) : 0;
+    if (std::optional<PathTracedImage> stored = mCache ? mCache->load(key) : std::nullopt) {
+        part = std::move(*stored);
+        ++mCachedBatches;
+    } else {
+        part = mTracer->render(options);
+        // The cache only saves time: an unwritable folder leaves the batch traced, not lost.
+        if (mCache) (void)mCache->store(key, part);
+    }
     const size_t n = mSum.size();
     for (size_t i = 0; i < n; ++i) {
         mSum[i] += double(samples) * part.mean.rgba[i];

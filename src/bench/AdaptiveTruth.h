@@ -2,6 +2,7 @@
 #pragma once
 #include "reference/ImageMetrics.h"
 #include "reference/PathTracer.h"
+#include "reference/ReferenceCache.h"
 
 #include <cstdint>
 #include <functional>
@@ -23,14 +24,24 @@ double medianLuminanceNoise(const ImageF& standardError, const metrics::PixelMas
 // (PathTracer::sunVisibility).
 double visibilityNoiseRms(const ImageF& visibility, uint32_t samples, const metrics::PixelMask& mask);
 
+// Where an AdaptiveTruth keeps its batches on disk (the cache must outlive it): each batch's key
+// is that of `scene` (the one its tracer was made from) and the options, with the batch's seed
+// and samples.
+struct TruthCache {
+    const ReferenceCache* cache = nullptr;
+    const ReferenceScene* scene = nullptr; // read in the constructor only
+};
+
 // A path-traced truth traced in batches (each with a seed of its own, folded into one mean and
 // standard error as ReferenceTrace does) until it meets the noise rule for the error it is asked
 // to measure, or until a cap on samples per pixel. The tracer must outlive it.
 class AdaptiveTruth {
 public:
     AdaptiveTruth() = default;
-    // Traces `initialSamples` per pixel now; refine() never goes past `maxSamples`.
-    AdaptiveTruth(const PathTracer& tracer, PathTracerOptions options, uint32_t initialSamples, uint32_t maxSamples);
+    // Traces `initialSamples` per pixel now; refine() never goes past `maxSamples`. With a cache,
+    // each batch is read from it when an earlier run traced it, else traced and stored.
+    AdaptiveTruth(const PathTracer& tracer, PathTracerOptions options, uint32_t initialSamples, uint32_t maxSamples,
+                  TruthCache cache = {});
 
     // The error the truth measures, recomputed from its current image after each batch.
     using ErrorOf = std::function<double(const PathTracedImage& truth)>;
@@ -48,6 +59,8 @@ public:
     const PathTracedImage& image() const { return mImage; }
     uint32_t samples() const { return mSamples; }
     double traceSeconds() const { return mSeconds; }
+    uint32_t batches() const { return mBatches; }
+    uint32_t cachedBatches() const { return mCachedBatches; } // read from the cache, not traced
     double noiseRms(const metrics::PixelMask& mask) const;
 
 private:
@@ -55,7 +68,9 @@ private:
 
     const PathTracer* mTracer = nullptr;
     PathTracerOptions mOptions;
-    uint32_t mMax = 0, mSamples = 0, mBatches = 0;
+    const ReferenceCache* mCache = nullptr;
+    uint64_t mSceneKey = 0; // ReferenceCache::key of the scene and options, batches mixed in
+    uint32_t mMax = 0, mSamples = 0, mBatches = 0, mCachedBatches = 0;
     std::vector<double> mSum, mVar; // samples x mean; samples^2 x variance of the batch mean
     PathTracedImage mImage;
     double mSeconds = 0.0;

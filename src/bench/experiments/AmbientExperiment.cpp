@@ -165,7 +165,8 @@ private:
         const bool quick = c.options().quick;
         PathTracerOptions options{.width = c.width(), .height = c.height()};
         options.environment = *sky;
-        t.truth = AdaptiveTruth(*t.tracer, options, quick ? kTruthSppQuick : kTruthSpp, quick ? kTruthSppQuickMax : kTruthSppMax);
+        t.truth = AdaptiveTruth(*t.tracer, options, quick ? kTruthSppQuick : kTruthSpp, quick ? kTruthSppQuickMax : kTruthSppMax,
+                                {&mCache, &*scene});
         t.skySeconds = std::chrono::duration<double>(t1 - t0).count();
         const PathTracedImage& image = t.truth.image();
         const ImageF visibility = t.tracer->sunVisibility(options, kDiscSamples);
@@ -192,6 +193,7 @@ private:
 
     BenchScene mBench;
     std::string mLoaded;
+    ReferenceCache mCache{defaultReferenceCacheFolder()}; // truths traced once, across runs
     std::map<std::string, Truth> mTruths;
 };
 

@@ -128,7 +128,7 @@ private:
             }
             LightsTruth made{.tracer = std::move(*tracer)};
             made.truth = AdaptiveTruth(*made.tracer, options, quick ? kTruthSppQuick : kTruthSpp,
-                                       quick ? kTruthSppQuickMax : kTruthSppMax);
+                                       quick ? kTruthSppQuickMax : kTruthSppMax, {&mCache, &*scene});
             const PathTracedImage& image = made.truth.image();
             made.surfaces.assign(size_t(c.width()) * c.height(), 0);
             for (size_t i = 0; i < made.surfaces.size(); ++i)
@@ -184,6 +184,7 @@ private:
     bool mSkipForward = false;
     std::map<uint32_t, Image8> mForward;
     std::map<uint32_t, std::map<LightPipeline, double>> mTimes;
+    ReferenceCache mCache{defaultReferenceCacheFolder()}; // truths traced once, across runs
     std::map<uint32_t, LightsTruth> mTruths;
 };
 

@@ -16,6 +16,7 @@
 #include "bench/BenchReport.h"
 #include "bench/Experiment.h"
 #include "bench/SceneReference.h"
+#include "bench/SkyEnvironment.h"
 #include "penumbra/hierarchy/Components.h"
 #include "reference/ImageMetrics.h"
 #include "reference/PathTracer.h"
@@ -149,7 +150,8 @@ private:
         mDiscSamples = quick ? kDiscSamplesQuick : kDiscSamples;
         mDiscVisibility = mTracer->sunVisibility(options, mDiscSamples);
         mDiscLit = metrics::litMask(mDiscVisibility, kLitThreshold);
-        mTruth = AdaptiveTruth(*mTracer, options, quick ? kTruthSppQuick : kTruthSpp, quick ? kTruthSppQuickMax : kTruthSppMax);
+        mTruth = AdaptiveTruth(*mTracer, options, quick ? kTruthSppQuick : kTruthSpp, quick ? kTruthSppQuickMax : kTruthSppMax,
+                               {&mCache, &*scene});
         // Pixels where the truth's camera rays all hit (the engine's sky is not part of it).
         const ImageF& mean = mTruth.image().mean;
         mTruthMask.assign(size_t(c.width()) * c.height(), 0);
@@ -167,6 +169,7 @@ private:
     std::vector<uint8_t> mDiscLit;   // visibility >= kLitThreshold
     uint32_t mDiscSamples = kDiscSamples;
     std::unique_ptr<PathTracer> mTracer;
+    ReferenceCache mCache{defaultReferenceCacheFolder()}; // truths traced once, across runs
     AdaptiveTruth mTruth;            // refined per row until it meets the noise rule (or its cap)
     metrics::PixelMask mTruthMask;
     double mTruthPeak = 1.0;

@@ -92,7 +92,7 @@ public:
             options.environment = *sky;
         }
         const auto t1 = std::chrono::steady_clock::now();
-        AdaptiveTruth adaptive(**tracer, options, spp, maxSpp);
+        AdaptiveTruth adaptive(**tracer, options, spp, maxSpp, {&mCache, &*scene});
         const PathTracedImage& first = adaptive.image();
 
         // Scored: every pixel when the reference draws the sky the engine draws; else the pixels
@@ -166,6 +166,7 @@ private:
         return s.substr(0, s.find('.'));
     }
     BenchScene mBench;
+    ReferenceCache mCache{defaultReferenceCacheFolder()}; // truths traced once, across runs
 };
 
 } // namespace
