@@ -125,6 +125,7 @@ Status EditorCommands::setMaterial(Entity e, const MaterialDescription& material
     const SceneMaterial* current = mScene.hierarchy.get<SceneMaterial>(e);
     // A changed texture path is not loaded here; the texture stays the one already loaded.
     const TextureHandle albedo = current ? current->albedo : TextureHandle{};
+    const std::shared_ptr<const Image8> albedoImage = current ? current->albedoImage : nullptr;
     auto handle = newMaterial(material, albedo);
     if (!handle) return handle.error();
     std::vector<Entity> users;
@@ -133,7 +134,8 @@ Status EditorCommands::setMaterial(Entity e, const MaterialDescription& material
         r.material = *handle;
         users.push_back(user);
     });
-    for (Entity user : users) mScene.hierarchy.add(user, SceneMaterial{.desc = material, .albedo = albedo});
+    for (Entity user : users)
+        mScene.hierarchy.add(user, SceneMaterial{.desc = material, .albedo = albedo, .albedoImage = albedoImage});
     // The new material takes the old one's place, so saving keeps the material order.
     // The old one stays (released with the scene) until no undo step needs it.
     auto& materials = mScene.loaded.materials;

@@ -108,6 +108,8 @@ Result<ReferenceScene> referenceSceneOf(HierarchyContext& scene, const SceneView
                                         const RenderSettings& settings) {
     ReferenceScene out;
     ModelReferences models(settings);
+    // Scene-file albedo textures, one reference texture per decoded image.
+    std::map<const Image8*, std::shared_ptr<const ReferenceTexture>> albedoTextures;
     Status failed; // success until an entity has no reference
     scene.each<Render, Transform>([&](Entity e, const Render& render, const Transform& transform) {
         if (!failed) return;
@@ -134,11 +136,17 @@ Result<ReferenceScene> referenceSceneOf(HierarchyContext& scene, const SceneView
             return;
         }
         const MaterialDescription& m = material->desc;
-        if (!m.albedoTexture.empty()) {
-            failed = Error{who + "a scene file's albedo texture is not kept on the CPU; the reference cannot trace it"};
+        if (!m.albedoTexture.empty() && !material->albedoImage) {
+            failed = Error{who + "its albedo texture's texels are not kept on the CPU (a material made in the editor "
+                                 "after loading); the reference cannot trace it"};
             return;
         }
         ReferenceMaterial traced = referenceMaterial(m, settings);
+        if (material->albedoImage) {
+            std::shared_ptr<const ReferenceTexture>& t = albedoTextures[material->albedoImage.get()];
+            if (!t) t = std::make_shared<const ReferenceTexture>(material->albedoImage, /*srgb=*/true);
+            traced.baseColorTexture = t;
+        }
         traced.opacity = m.opacity;
         traced.alpha = referenceAlpha(m.blend);
         traced.alphaCutoff = m.alphaCutoff;

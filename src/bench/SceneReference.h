@@ -16,7 +16,7 @@ namespace penumbra {
 // from its SceneModelPrimitive with the model's material and textures (the decoded images the
 // GPU got) — the view's sun, point and spot lights, camera and the ambient light of `settings`.
 // An error names the first entity the reference cannot stand for (a mesh made neither way, a
-// scene file's albedo texture).
+// texture whose texels were not kept).
 // The sun's colour where the scene is: through the atmosphere's transmittance under the physical
 // sky (as RenderContext lights it), unfiltered under the gradient.
 glm::vec3 sunColorAtGround(const SceneView& view, const RenderSettings& settings);

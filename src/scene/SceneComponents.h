@@ -23,10 +23,12 @@ struct ScenePrimitive {
 };
 
 // The description behind Render::material. Every entity whose Render::material is the same
-// handle holds an equal SceneMaterial; `albedo` is the texture loaded for desc.albedoTexture.
+// handle holds an equal SceneMaterial; `albedo` is the texture loaded for desc.albedoTexture and
+// `albedoImage` its decoded texels (sRGB), kept for the CPU references.
 struct SceneMaterial {
     MaterialDescription desc;
     TextureHandle albedo;
+    std::shared_ptr<const Image8> albedoImage;
 };
 
 // The glTF model a scene file's `model` entry loaded under this entity: the path as the file

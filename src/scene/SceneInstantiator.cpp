@@ -32,10 +32,12 @@ public:
     Status run() {
         for (size_t i = 0; i < mDesc.materials.size(); ++i) {
             TextureHandle albedo;
-            auto m = material(mDesc.materials[i], "/materials/" + std::to_string(i), albedo);
+            std::shared_ptr<const Image8> image;
+            auto m = material(mDesc.materials[i], "/materials/" + std::to_string(i), albedo, &image);
             if (!m) return m.error();
             mMaterials.push_back(*m);
             mAlbedos.push_back(albedo);
+            mAlbedoImages.push_back(std::move(image));
         }
         mCreated.reserve(mDesc.entities.size());
         for (size_t i = 0; i < mDesc.entities.size(); ++i) {
@@ -64,21 +66,31 @@ private:
         return Error{"scene '" + mDesc.name + "': " + pointer + ": " + what};
     }
 
-    Result<TextureHandle> texture(const std::string& path, const std::string& pointer) {
+    struct LoadedTexture {
+        TextureHandle handle;
+        std::shared_ptr<const Image8> image; // the texels, for the CPU references
+    };
+
+    Result<LoadedTexture> texture(const std::string& path, const std::string& pointer) {
         const std::string resolved = resolvePath(mBaseDir, path);
         if (auto it = mTextureCache.find(resolved); it != mTextureCache.end()) return it->second;
-        auto t = mRender.loadTexture(resolved, /*srgb=*/true);
+        auto image = readImage8(resolved);
+        if (!image) return error(pointer, image.error().message);
+        auto t = mRender.createTexture(*image, /*srgb=*/true, resolved);
         if (!t) return error(pointer, t.error().message);
         mTextures.push_back(*t);
-        mTextureCache.emplace(resolved, *t);
-        return t;
+        const LoadedTexture loaded{*t, std::make_shared<const Image8>(std::move(*image))};
+        mTextureCache.emplace(resolved, loaded);
+        return loaded;
     }
 
-    Result<MaterialHandle> material(const MaterialDescription& m, const std::string& pointer, TextureHandle& albedo) {
+    Result<MaterialHandle> material(const MaterialDescription& m, const std::string& pointer, TextureHandle& albedo,
+                                    std::shared_ptr<const Image8>* image = nullptr) {
         if (!m.albedoTexture.empty()) {
             auto t = texture(m.albedoTexture, pointer + "/albedoTexture");
             if (!t) return t.error();
-            albedo = *t;
+            albedo = t->handle;
+            if (image) *image = t->image;
         }
         auto handle = mRender.createMaterial(gpuMaterialDesc(m, albedo));
         if (!handle) return error(pointer, handle.error().message);
@@ -135,7 +147,8 @@ private:
             // Entities on the implicit default material get none: they are saved with "material" -1.
             if (e.material >= 0)
                 mScene.add(entity, SceneMaterial{.desc = mDesc.materials[size_t(e.material)],
-                                                 .albedo = mAlbedos[size_t(e.material)]});
+                                                 .albedo = mAlbedos[size_t(e.material)],
+                                                 .albedoImage = mAlbedoImages[size_t(e.material)]});
         }
         if (!e.model.empty()) return model(e, entity, pointer);
         return {};
@@ -197,7 +210,8 @@ private:
         if (o.material >= 0 && r) {
             if (o.material >= int(mMaterials.size())) return error(pointer + "/material", "no such material");
             r->material = mMaterials[size_t(o.material)];
-            mScene.add(e, SceneMaterial{.desc = mDesc.materials[size_t(o.material)], .albedo = mAlbedos[size_t(o.material)]});
+            mScene.add(e, SceneMaterial{.desc = mDesc.materials[size_t(o.material)], .albedo = mAlbedos[size_t(o.material)],
+                                        .albedoImage = mAlbedoImages[size_t(o.material)]});
         }
         if (o.castShadows && r) r->castShadows = *o.castShadows;
         if (o.visible && !*o.visible && r) {
@@ -216,10 +230,11 @@ private:
     LoadedScene& mOut;
     std::vector<MaterialHandle> mMaterials;
     std::vector<TextureHandle> mAlbedos; // per entry of mMaterials
+    std::vector<std::shared_ptr<const Image8>> mAlbedoImages; // their texels, per entry
     MaterialHandle mDefaultMaterial;
     std::vector<Entity> mCreated;
     std::vector<TextureHandle> mTextures;
-    std::unordered_map<std::string, TextureHandle> mTextureCache;
+    std::unordered_map<std::string, LoadedTexture> mTextureCache;
     std::unordered_map<std::string, MeshHandle> mMeshCache;
     std::unordered_map<std::string, std::shared_ptr<const Model>> mModelCache;
 };

@@ -6,6 +6,7 @@
 #include "scene/PrimitiveMesh.h"
 #include "scene/SceneComponents.h"
 #include "scene/SceneFile.h"
+#include "bench/SceneReference.h"
 #include "scene/SceneInstantiator.h"
 #include "scene/SceneTestSupport.h"
 #include "support/HeadlessFixture.h"
@@ -151,6 +152,51 @@ SceneDescription texturedScene(const std::string& secondTexture) {
         d.entities.push_back(e);
     }
     return d;
+}
+
+// The path tracer reads the same texels the GPU got: every material keeps its decoded albedo
+// texture (one image per file), and the reference scene samples it.
+TEST_F(SceneInstantiation, TexturedMaterialsKeepTheirTexelsForTheReferences) {
+    createRender(64, 64);
+    TempDir dir;
+    Image8 checker{.width = 2, .height = 2, .rgba = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255}};
+    ASSERT_TRUE(writePng(dir.path() + "/checker.png", checker).ok());
+    ASSERT_TRUE(writePng(dir.path() + "/second.png", Image8{.width = 1, .height = 1, .rgba = {10, 20, 30, 255}}).ok());
+    std::vector<TextureHandle> textures;
+    auto loaded = instantiateScene(texturedScene("second.png"), dir.path(), mScene, *mRender, mLog, textures);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    std::vector<std::shared_ptr<const Image8>> images;
+    for (Entity e : loaded->entities)
+        if (const SceneMaterial* m = mScene.get<SceneMaterial>(e)) images.push_back(m->albedoImage);
+    ASSERT_EQ(images.size(), 3u);
+    ASSERT_TRUE(images[0] && images[1] && images[2]);
+    EXPECT_EQ(images[0], images[1]) << "one decoded image per file";
+    EXPECT_EQ(images[0]->rgba, checker.rgba);
+    EXPECT_EQ(images[2]->rgba, (std::vector<uint8_t>{10, 20, 30, 255}));
+
+    mScene.updateTransforms(0.0, 0.0);
+    SceneView view;
+    view.sunDirection = glm::vec3(0.0f, 1.0f, 0.0f);
+    RenderSettings settings;
+    auto reference = referenceSceneOf(mScene, view, settings);
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    ASSERT_EQ(reference->meshes.size(), 3u);
+    const ReferenceTexture* checkerTexture = nullptr;
+    size_t checkerUsers = 0;
+    for (const ReferenceMesh& m : reference->meshes) {
+        ASSERT_TRUE(m.material.baseColorTexture);
+        if (&m.material.baseColorTexture->image() != images[0].get()) continue;
+        checkerTexture = m.material.baseColorTexture.get();
+        ++checkerUsers;
+    }
+    EXPECT_EQ(checkerUsers, 2u) << "the two materials on checker.png trace the GPU's texels";
+    ASSERT_TRUE(checkerTexture);
+    // Texel (1, 0) is green: sampled at its centre, decoded from sRGB.
+    const glm::vec4 green = checkerTexture->sample({0.75f, 0.25f});
+    EXPECT_NEAR(green.g, 1.0f, 1e-5f);
+    EXPECT_NEAR(green.r, 0.0f, 1e-5f);
+    releaseScene(*loaded, mScene, *mRender);
+    for (TextureHandle t : textures) mRender->destroy(t);
 }
 
 TEST_F(SceneInstantiation, MissingTextureFailsAndLeavesNothingBehind) {
