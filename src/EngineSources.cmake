@@ -5,6 +5,7 @@ set(PENUMBRA_ENGINE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/app/CommandLine.cpp
   ${CMAKE_CURRENT_LIST_DIR}/core/Paths.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/RenderContext.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/RenderContextResources.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/FrameResources.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/PipelineCache.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/ResourceManager.cpp
